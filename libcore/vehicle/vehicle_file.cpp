@@ -177,7 +177,7 @@ class Reader {
 };
 
 Table make_table(const Reader& rd, const std::string& path, const std::vector<double>& x,
-                 const std::vector<double>& y, bool cubic) {
+                 const std::vector<double>& y, bool cubic, double corner = 0.0) {
   if (x.size() != y.size()) {
     rd.fail(path, "table has " + std::to_string(y.size()) + " values for " +
                       std::to_string(x.size()) + " breakpoints");
@@ -192,7 +192,7 @@ Table make_table(const Reader& rd, const std::string& path, const std::vector<do
     t.y[i] = y[i];
   }
   t.size = x.size();
-  t.finalize(cubic);
+  t.finalize(cubic, corner);
   return t;
 }
 
@@ -332,13 +332,14 @@ void read_fuselage(const Reader& rd, const YAML::Node& root, FuselageParams& f) 
 
 void read_surface(const Reader& rd, const YAML::Node& root, const std::string& s,
                   SurfaceParams& sp) {
-  const YAML::Node n =
-      rd.section(root, "", s, {"area", "incidence", "position", "angle", "lift", "drag"});
+  const YAML::Node n = rd.section(
+      root, "", s, {"area", "incidence", "position", "angle", "lift", "drag", "stall_rounding"});
   sp.area = rd.positive(n, s, "area", Kind::kArea);
   sp.incidence = rd.scalar(n, s, "incidence", Kind::kAngle);
   sp.position_body = rd.vec3(n, s, "position", Kind::kLength);
   const std::vector<double> angle = rd.list(n, s, "angle", Kind::kAngle);
-  sp.lift = make_table(rd, s + ".lift", angle, rd.list(n, s, "lift", Kind::kNone), false);
+  const double rounding = rd.non_negative(n, s, "stall_rounding", Kind::kAngle);
+  sp.lift = make_table(rd, s + ".lift", angle, rd.list(n, s, "lift", Kind::kNone), false, rounding);
   sp.drag = make_table(rd, s + ".drag", angle, rd.list(n, s, "drag", Kind::kNone), true);
 }
 

@@ -64,6 +64,7 @@ tailplane:
   angle: {value: [-90, -60, -45, -30, -20, -14.53, 0, 14.53, 20, 30, 45, 60, 90], unit: deg, source: "assumed: breakpoints at the stall angle CLmax/a = 14.53 deg and a flat-plate post-stall range"}
   lift: {value: [0, -0.476, -0.55, -0.476, -0.45, -0.6, 0, 0.6, 0.45, 0.476, 0.55, 0.476, 0], unit: "-", source: "lift slope 2.3663 /rad and CLmax 0.6 from helisim Lynx.py; post-stall assumed: flat plate CN = 1.1 sin(alpha)"}
   drag: {value: [1.1, 0.83, 0.56, 0.3, 0.15, 0.06, 0.01, 0.06, 0.15, 0.3, 0.56, 0.83, 1.1], unit: "-", source: "assumed: CD0 0.01 + induced drag (aspect ratio 2.7, helisim) to stall, flat plate 1.1 sin^2(alpha) beyond"}
+  stall_rounding: {value: 2.0, unit: deg, source: "assumed: the stall corner of the lift table rounded by a parabola over +-2 deg (a real section stalls gradually; keeps the model C1 for the maneuver NLP)"}
 fin:
   area: {value: 1.107, unit: m^2, source: "helisim Lynx.py estabilizador_vertical.Sfn"}
   incidence: {value: 0.0, unit: deg, source: "helisim Lynx.py befn0"}
@@ -71,6 +72,7 @@ fin:
   angle: {value: [-90, -60, -45, -30, -20.63, 0, 20.63, 30, 45, 60, 90], unit: deg, source: "assumed: breakpoints at the stall angle CLmax/a = 20.63 deg and a flat-plate post-stall range"}
   lift: {value: [0, -0.476, -0.55, -0.6, -0.9, 0, 0.9, 0.6, 0.55, 0.476, 0], unit: "-", source: "lift slope 2.5 /rad and CLmax 0.9 from helisim Lynx.py; post-stall assumed: flat plate CN = 1.1 sin(alpha)"}
   drag: {value: [1.1, 0.83, 0.56, 0.3, 0.13, 0.01, 0.13, 0.3, 0.56, 0.83, 1.1], unit: "-", source: "assumed: CD0 0.01 + induced drag (aspect ratio 2.7, helisim) to stall, flat plate 1.1 sin^2(alpha) beyond"}
+  stall_rounding: {value: 2.0, unit: deg, source: "assumed: the stall corner of the lift table rounded by a parabola over +-2 deg (a real section stalls gradually; keeps the model C1 for the maneuver NLP)"}
 downwash:
   wake_factor: {value: 2.0, unit: "-", source: "momentum theory: the fully developed far wake has twice the disc induced velocity"}
   transition: {value: 1.0, unit: m, source: "assumed: smoothing width of the wake edge"}

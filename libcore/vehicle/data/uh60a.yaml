@@ -67,6 +67,7 @@ tailplane:
   angle: {value: [-90, -80, -70, -60, -50, -40, -30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20, 25, 30, 40, 50, 60, 70, 80, 90], unit: deg, source: "J-GenHel ALTAIL[1]"}
   lift: {value: [0, -0.294, -0.558, -0.745, -0.847, -0.847, -0.970, -1.030, -1.030, -0.930, -0.710, -0.356, 0, 0.356, 0.71, 0.93, 1.03, 1.03, 0.97, 0.847, 0.847, 0.745, 0.558, 0.294, 0], unit: "-", source: "J-GenHel CLTAIL[1]"}
   drag: {value: [1.2000, 1.1610, 1.0500, 0.8880, 0.7020, 0.5310, 0.4300, 0.3700, 0.3600, 0.1900, 0.0400, 0.0220, 0.01, 0.022, 0.04, 0.19, 0.36, 0.37, 0.43, 0.531, 0.702, 0.888, 1.05, 1.161, 1.2], unit: "-", source: "J-GenHel CDTAIL[1]"}
+  stall_rounding: {value: 2.0, unit: deg, source: "assumed: the stall corner of the lift table rounded by a parabola over +-2 deg (a real section stalls gradually; keeps the model C1 for the maneuver NLP)"}
 fin:
   area: {value: 32.3, unit: ft^2, source: "J-GenHel STAIL[2]; vehicle-data.md"}
   incidence: {value: 0.0, unit: deg, source: "J-GenHel ITAIL[2]"}
@@ -74,6 +75,7 @@ fin:
   angle: {value: [-90, -80, -70, -60, -50, -40, -30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20, 25, 30, 40, 50, 60, 70, 80, 90], unit: deg, source: "J-GenHel ALTAIL[2]"}
   lift: {value: [0, -0.12, -0.28, -0.46, -0.66, -0.88, -1.0, -1.0, -0.93, -0.73, -0.5, -0.28, -0.06, 0.16, 0.38, 0.61, 0.82, 0.89, 0.89, 0.80, 0.63, 0.48, 0.32, 0.17, 0.0], unit: "-", source: "J-GenHel CLTAIL[2] (cambered fin)"}
   drag: {value: [1.1, 1.025, 0.965, 0.875, 0.745, 0.575, 0.36, 0.265, 0.174, 0.118, 0.066, 0.033, 0.018, 0.021, 0.044, 0.092, 0.162, 0.248, 0.355, 0.58, 0.75, 0.875, 0.965, 1.02, 1.08], unit: "-", source: "J-GenHel CDTAIL[2]"}
+  stall_rounding: {value: 2.0, unit: deg, source: "assumed: the stall corner of the lift table rounded by a parabola over +-2 deg (a real section stalls gradually; keeps the model C1 for the maneuver NLP)"}
 downwash:
   wake_factor: {value: 2.0, unit: "-", source: "momentum theory: the fully developed far wake has twice the disc induced velocity"}
   transition: {value: 1.0, unit: m, source: "assumed: smoothing width of the wake edge"}

@@ -23,11 +23,18 @@ vehicle::Controls<double> doublet(const vehicle::Controls<double>& trim, double 
   return u;
 }
 
+// rtol sets CVODE's relative tolerance; the absolute ones scale with it from their defaults
+// (rtol 1e-7), so that every state group is held to the tolerance asked for.
 std::vector<StateVector> fly(IntegratorMethod method, int rk4_substeps, double rtol) {
   SimConfig config = ideal_config();
   config.integrator.method = method;
   config.integrator.rk4_substeps = rk4_substeps;
   config.integrator.relative_tolerance = rtol;
+  const double scale = rtol / 1e-7;
+  config.integrator.abs_tol_velocity *= scale;
+  config.integrator.abs_tol_rate *= scale;
+  config.integrator.abs_tol_angle *= scale;
+  config.integrator.abs_tol_position *= scale;
   Simulator sim(test::lynx(), config);
   const vehicle::TrimResult& trim = test::level_trim();
   sim.reset(trim.state, trim.controls);
@@ -62,7 +69,7 @@ TEST(Integrator, CvodeAgreesWithSmallStepRk4OnADoublet) {
         "position %.2e m (RK4 h vs h/2: %.1e, %.1e, %.1e, %.1e)\n",
         m == IntegratorMethod::kCvodeBdf ? "BDF" : "Adams", e[0], e[1], e[2], e[3], rk4_self[0],
         rk4_self[1], rk4_self[2], rk4_self[3]);
-    // Measured (BDF): 5.2e-6 m/s, 1.8e-6 rad/s, 3.9e-7 rad, 1.5e-5 m; bounds 4-8x that.
+    // Measured (BDF): 5.2e-6 m/s, 1.9e-6 rad/s, 2.2e-7 rad, 6.5e-6 m; bounds 4-15x that.
     EXPECT_LT(e[0], 2e-5);
     EXPECT_LT(e[1], 1e-5);
     EXPECT_LT(e[2], 3e-6);
@@ -76,8 +83,8 @@ TEST(Integrator, CvodeErrorShrinksWithTheTolerance) {
       max_error(reference, fly(IntegratorMethod::kCvodeBdf, 1, 1e-5));
   const std::array<double, 4> tight =
       max_error(reference, fly(IntegratorMethod::kCvodeBdf, 1, 1e-8));
-  EXPECT_LT(tight[0], loose[0]);
-  EXPECT_LT(tight[3], loose[3]);
+  // Three decades of tolerance: every error group at least ten times smaller.
+  for (std::size_t g = 0; g < 4; ++g) EXPECT_LT(10.0 * tight[g], loose[g]) << "group " << g;
 }
 
 }  // namespace
