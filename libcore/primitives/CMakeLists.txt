@@ -4,6 +4,7 @@
 add_library(helix_primitives STATIC
   augmented_lagrangian.cpp
   feasibility.cpp
+  kkt_residual.cpp
   maneuver_solver.cpp
   dynamics_jacobian.cpp
   transcription.cpp

@@ -1,6 +1,8 @@
 // Augmented-Lagrangian terms as Ceres cost functions and the outer multiplier/penalty loop.
 #include "primitives/augmented_lagrangian.hpp"
 
+#include "primitives/kkt_residual.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -26,7 +28,7 @@ class AugmentedLagrangian::Term final : public ceres::CostFunction {
     const std::vector<int32_t>& sizes = parameter_block_sizes();
     for (int i = 0; i < num_residuals(); ++i) {
       const double shifted = residuals[i] + lambda_[static_cast<std::size_t>(i)] / mu;
-      const bool active = !inequality_ || shifted > 0.0;
+      const bool active = !inequality_ || force_active_ || shifted > 0.0;
       residuals[i] = active ? s * shifted : 0.0;
       if (jacobians == nullptr) continue;
       for (std::size_t b = 0; b < sizes.size(); ++b) {
@@ -61,6 +63,8 @@ class AugmentedLagrangian::Term final : public ceres::CostFunction {
   }
 
   bool inequality() const { return inequality_; }
+  // Evaluate an inequality row as active whatever its multiplier (for the KKT residual).
+  void set_force_active(bool on) { force_active_ = on; }
 
  private:
   std::unique_ptr<ceres::CostFunction> c_;
@@ -68,6 +72,7 @@ class AugmentedLagrangian::Term final : public ceres::CostFunction {
   const double* mu_;
   std::vector<double*> blocks_;
   std::vector<double> lambda_;
+  bool force_active_ = false;
 };
 
 AugmentedLagrangian::AugmentedLagrangian(ceres::Problem* problem) : problem_(problem) {}
@@ -75,13 +80,33 @@ AugmentedLagrangian::AugmentedLagrangian(ceres::Problem* problem) : problem_(pro
 void AugmentedLagrangian::add_equality(ceres::CostFunction* constraint,
                                        const std::vector<double*>& blocks) {
   terms_.push_back(new Term(constraint, false, &mu_, blocks));
-  problem_->AddResidualBlock(terms_.back(), nullptr, blocks);
+  constraint_blocks_.push_back({problem_->AddResidualBlock(terms_.back(), nullptr, blocks), false});
 }
 
 void AugmentedLagrangian::add_inequality(ceres::CostFunction* constraint,
                                          const std::vector<double*>& blocks) {
   terms_.push_back(new Term(constraint, true, &mu_, blocks));
-  problem_->AddResidualBlock(terms_.back(), nullptr, blocks);
+  constraint_blocks_.push_back({problem_->AddResidualBlock(terms_.back(), nullptr, blocks), true});
+}
+
+double AugmentedLagrangian::optimality() const {
+  std::vector<ceres::ResidualBlockId> all;
+  problem_->GetResidualBlocks(&all);
+  std::vector<ceres::ResidualBlockId> objective;
+  for (const ceres::ResidualBlockId id : all) {
+    const bool is_term = std::any_of(constraint_blocks_.begin(), constraint_blocks_.end(),
+                                     [&](const ConstraintBlock& c) { return c.id == id; });
+    if (!is_term) objective.push_back(id);
+  }
+  // Active rows: every equality; an inequality at or above -tolerance (weakly active included).
+  std::vector<bool> row_active;
+  for (Term* t : terms_) {
+    for (const double c : t->values()) row_active.push_back(!t->inequality() || c >= -activity_);
+    t->set_force_active(true);
+  }
+  const double omega = kkt_residual(*problem_, objective, constraint_blocks_, row_active);
+  for (Term* t : terms_) t->set_force_active(false);
+  return omega;
 }
 
 double AugmentedLagrangian::max_violation(int kind) const {
@@ -101,6 +126,7 @@ double AugmentedLagrangian::inequality_violation() const { return max_violation(
 AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Options inner) {
   AlResult res;
   mu_ = options.initial_penalty;
+  activity_ = options.constraint_tolerance;
   inner.max_num_iterations = options.max_inner_iterations;
   inner.num_threads = 1;
   inner.logging_type = ceres::SILENT;
@@ -113,7 +139,7 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
     res.outer_iterations = k;
     res.inner_iterations += static_cast<int>(summary.iterations.size());
     res.violation = violation();
-    res.optimality = summary.iterations.empty() ? 0.0 : summary.iterations.back().gradient_max_norm;
+    res.optimality = optimality();
     res.penalty = mu_;
     last_termination = summary.message;
     if (!std::isfinite(res.violation)) {
@@ -126,7 +152,10 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
       return res;
     }
     for (Term* t : terms_) t->update_multipliers();
-    if (res.violation > options.required_reduction * previous) {
+    // Once feasible, the multipliers alone finish the job: a larger penalty would only make the
+    // subproblem ill-conditioned (mu |c| at round-off would dominate the gradient it measures).
+    if (res.violation > options.constraint_tolerance &&
+        res.violation > options.required_reduction * previous) {
       mu_ = std::min(mu_ * options.penalty_growth, options.max_penalty);
     }
     previous = res.violation;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "primitives/kkt_residual.hpp"
+
 namespace helix::primitives {
 
 struct AlOptions {
@@ -17,7 +19,7 @@ struct AlOptions {
   double max_penalty = 1e8;
   double required_reduction = 0.25;    // violation must drop below this fraction of the last one
   double constraint_tolerance = 1e-6;  // max |c|, max(g, 0) at convergence (scaled units)
-  double optimality_tolerance = 1e-5;  // Ceres projected-gradient max norm of the AL subproblem
+  double optimality_tolerance = 1e-5;  // KKT residual (kkt_residual.hpp), scaled units
   int max_outer_iterations = 25;
   int max_inner_iterations = 200;  // Ceres iterations per subproblem
 };
@@ -27,7 +29,7 @@ struct AlResult {
   int outer_iterations = 0;
   int inner_iterations = 0;
   double violation = 0.0;   // scaled, max over all constraints
-  double optimality = 0.0;  // gradient max norm of the last subproblem
+  double optimality = 0.0;  // KKT residual with least-squares multipliers (kkt_residual.hpp)
   double penalty = 0.0;     // final mu
   std::string message;
 };
@@ -39,11 +41,13 @@ struct AlResult {
 // Rockafellar r = sqrt(mu) max(0, g + lambda/mu); 1/2 r^2 is then, up to a constant in x, the
 // augmented Lagrangian lambda c + mu/2 c^2 (resp. its max form). Outer iteration k:
 //   1. minimise f + AL terms with Ceres (trust region, the given linear solver);
-//   2. measure the violation eta = max(|c|, max(g, 0)) and the optimality omega = Ceres'
-//      gradient max norm at the subproblem's solution (= the Lagrangian's gradient with the
-//      updated multipliers below); stop when eta <= tol_c and omega <= tol_opt;
+//   2. measure the violation eta = max(|c|, max(g, 0)) and the optimality omega = the
+//      projected KKT residual with least-squares multipliers (kkt_residual.hpp; the gradient
+//      of the subproblem itself would carry mu times the round-off of c); stop when
+//      eta <= tol_c and omega <= tol_opt;
 //   3. update multipliers lambda <- lambda + mu c, lambda_g <- max(0, lambda_g + mu g);
-//   4. if eta > required_reduction * eta_previous: mu <- growth * mu (capped).
+//   4. if eta > tol_c and eta > required_reduction * eta_previous: mu <- growth * mu (capped);
+//      a feasible iterate keeps its penalty, so mu stays as small as feasibility needs.
 class AugmentedLagrangian {
  public:
   explicit AugmentedLagrangian(ceres::Problem* problem);
@@ -61,13 +65,17 @@ class AugmentedLagrangian {
   double violation() const;
   double equality_violation() const;
   double inequality_violation() const;
+  // KKT residual at the current variables with least-squares multipliers (kkt_residual.hpp).
+  double optimality() const;
 
  private:
   class Term;
   double max_violation(int kind) const;
   ceres::Problem* problem_;
   std::vector<Term*> terms_;  // owned by problem_
+  std::vector<ConstraintBlock> constraint_blocks_;
   double mu_ = 10.0;
+  double activity_ = 1e-6;  // inequality rows with g >= -activity_ count as active
 };
 
 }  // namespace helix::primitives

@@ -251,7 +251,14 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   Grid g = initial_grid(x0, x1, from, to, std::max(1, options.initial_elements), dt0,
                         options.max_control_rate);
 
+  // Refinement (the paper's robustness procedure): solve, subdivide, warm start, until the grid
+  // is fine enough (AL converged, finer-grid defect <= tolerance, Delta t settled). The CVODE
+  // re-simulation then judges the grid: a failed verification refines further while the cap
+  // allows. At the cap a converged, settled solution whose finer-grid defect stays above the
+  // tolerance (a steep model feature, e.g. the tail entering the rotor wake) is accepted only
+  // if it verifies. Bounded: at most log2(max_elements / initial_elements) + 1 grids.
   bool refined = false;
+  bool verified = false;
   for (;;) {
     const GridLevel level = solve_on_grid(params, options, s, u_from, u_to, to.attitude.psi, g);
     const bool duration_settled =
@@ -260,12 +267,24 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
     out.levels.push_back(level);
     m.report.iterations += level.al.inner_iterations;
     m.report.outer_iterations += level.al.outer_iterations;
-    if (level.al.converged && level.finer_defect <= options.refinement_tolerance &&
-        duration_settled) {
-      refined = true;
-      break;
+    const bool at_cap = 2 * g.elements() > options.max_elements;
+    const bool fine_enough = level.al.converged && duration_settled &&
+                             level.finer_defect <= options.refinement_tolerance;
+    const bool capped = at_cap && level.al.converged && duration_settled;
+    if (fine_enough || capped) {
+      if (!options.verify) {
+        refined = fine_enough;
+        break;
+      }
+      describe(params, options.environment, g, from, to, &m);
+      m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
+      verified = true;
+      if (m.verification.passed || at_cap) {
+        refined = m.verification.passed;
+        break;
+      }
     }
-    if (2 * g.elements() > options.max_elements) break;
+    if (at_cap) break;
     g = subdivide(params, options.environment, g);
   }
   const GridLevel& last = out.levels.back();
@@ -276,21 +295,21 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   m.report.converged = last.al.converged && refined;
   describe(params, options.environment, g, from, to, &m);
   out.grid = g;
+  if (options.verify && !verified) {
+    m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
+  }
   std::ostringstream why;
   if (!last.al.converged) {
     why << last.al.message;
+  } else if (options.verify && !m.verification.passed) {
+    why << "re-simulation outside tolerances: speed " << m.verification.speed_error
+        << " m/s, attitude " << m.verification.attitude_error << " rad, body rate "
+        << m.verification.body_rate_error << " rad/s, track " << m.verification.track_error
+        << " rad, position " << m.verification.position_error << " m (grid " << g.elements()
+        << " elements)";
   } else if (!refined) {
     why << "grid refinement stopped at " << g.elements() << " elements: finer-grid defect "
         << last.finer_defect << " (tolerance " << options.refinement_tolerance << ")";
-  }
-  if (options.verify) {
-    m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
-    if (!m.verification.passed && why.str().empty()) {
-      why << "re-simulation outside tolerances: speed " << m.verification.speed_error
-          << " m/s, attitude " << m.verification.attitude_error << " rad, body rate "
-          << m.verification.body_rate_error << " rad/s, track " << m.verification.track_error
-          << " rad, position " << m.verification.position_error << " m";
-    }
   }
   out.reason = why.str();
   out.ok = out.reason.empty();

@@ -38,7 +38,9 @@ struct ManeuverOptions {
   int max_elements = 128;
   // Refinement stop: the solution re-evaluated on the uniformly subdivided grid has a max scaled
   // defect <= refinement_tolerance, and Delta t changed by <= duration_tolerance (relative)
-  // from the previous grid.
+  // from the previous grid; then the CVODE verification, which refines further on failure.
+  // At max_elements a converged, settled solution above the defect tolerance is accepted only
+  // when it verifies (solve_maneuver).
   double refinement_tolerance = 0.005;
   double duration_tolerance = 1e-2;
   AlOptions al = default_al();
@@ -48,7 +50,7 @@ struct ManeuverOptions {
   static AlOptions default_al() {
     AlOptions a;
     a.constraint_tolerance = 1e-6;
-    a.optimality_tolerance = 1e-4;
+    a.optimality_tolerance = 1e-3;
     a.max_outer_iterations = 20;
     a.max_inner_iterations = 100;
     a.initial_penalty = 100.0;

@@ -1,0 +1,142 @@
+// Least-squares multipliers from the normal equations (A_F A_F^T + eps I) lambda = -A_F g_F over
+// the free columns F (sparse LDL^T), then the projected KKT residual.
+#include "primitives/kkt_residual.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace helix::primitives {
+namespace {
+
+enum class BoundState { kFree, kAtLower, kAtUpper };
+
+// Bound state of every tangent column (blocks with a manifold carry no bounds here).
+std::vector<BoundState> bound_states(ceres::Problem& problem, const std::vector<double*>& blocks) {
+  std::vector<BoundState> state;
+  for (double* b : blocks) {
+    const int size = problem.ParameterBlockSize(b);
+    if (problem.HasManifold(b)) {
+      state.insert(state.end(), static_cast<std::size_t>(problem.ParameterBlockTangentSize(b)),
+                   BoundState::kFree);
+      continue;
+    }
+    for (int j = 0; j < size; ++j) {
+      const double lo = problem.GetParameterLowerBound(b, j);
+      const double hi = problem.GetParameterUpperBound(b, j);
+      const double tol = 1e-9 * (1.0 + std::abs(b[j]));
+      if (b[j] <= lo + tol) {
+        state.push_back(BoundState::kAtLower);
+      } else if (b[j] >= hi - tol) {
+        state.push_back(BoundState::kAtUpper);
+      } else {
+        state.push_back(BoundState::kFree);
+      }
+    }
+  }
+  return state;
+}
+
+}  // namespace
+
+double kkt_residual(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& objective,
+                    const std::vector<ConstraintBlock>& constraints,
+                    const std::vector<bool>& row_active) {
+  std::vector<double*> all;
+  problem.GetParameterBlocks(&all);
+  std::vector<double*> blocks;
+  for (double* b : all) {
+    if (!problem.IsParameterBlockConstant(b)) blocks.push_back(b);
+  }
+  ceres::Problem::EvaluateOptions f_options;
+  f_options.parameter_blocks = blocks;
+  f_options.residual_blocks = objective;
+  std::vector<double> g;
+  if (!problem.Evaluate(f_options, nullptr, nullptr, &g, nullptr)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  ceres::Problem::EvaluateOptions c_options;
+  c_options.parameter_blocks = blocks;
+  std::vector<bool> row_is_inequality;
+  for (const ConstraintBlock& c : constraints) {
+    c_options.residual_blocks.push_back(c.id);
+    const int rows = problem.GetCostFunctionForResidualBlock(c.id)->num_residuals();
+    row_is_inequality.insert(row_is_inequality.end(), static_cast<std::size_t>(rows), c.inequality);
+  }
+  ceres::CRSMatrix a_crs;
+  if (!problem.Evaluate(c_options, nullptr, nullptr, nullptr, &a_crs)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const std::vector<BoundState> state = bound_states(problem, blocks);
+  const int n = static_cast<int>(g.size());
+  const int m = a_crs.num_rows;
+  if (row_active.size() != static_cast<std::size_t>(m)) {
+    return std::numeric_limits<double>::infinity();
+  }
+
+  using Sparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  std::vector<Eigen::Triplet<double>> all_entries;
+  std::vector<Eigen::Triplet<double>> free_entries;
+  for (int r = 0; r < m; ++r) {
+    if (!row_active[static_cast<std::size_t>(r)]) continue;
+    for (int k = a_crs.rows[static_cast<std::size_t>(r)];
+         k < a_crs.rows[static_cast<std::size_t>(r) + 1]; ++k) {
+      const int col = a_crs.cols[static_cast<std::size_t>(k)];
+      const double v = a_crs.values[static_cast<std::size_t>(k)];
+      all_entries.emplace_back(r, col, v);
+      if (state[static_cast<std::size_t>(col)] == BoundState::kFree)
+        free_entries.emplace_back(r, col, v);
+    }
+  }
+  Sparse a(m, n);
+  a.setFromTriplets(all_entries.begin(), all_entries.end());
+  Sparse a_free(m, n);
+  a_free.setFromTriplets(free_entries.begin(), free_entries.end());
+  Eigen::VectorXd g_free = Eigen::Map<const Eigen::VectorXd>(g.data(), n);
+  for (int j = 0; j < n; ++j) {
+    if (state[static_cast<std::size_t>(j)] != BoundState::kFree) g_free(j) = 0.0;
+  }
+
+  Eigen::SparseMatrix<double> normal = (a_free * a_free.transpose()).eval();
+  double diag_max = 0.0;
+  for (int r = 0; r < m; ++r) diag_max = std::max(diag_max, normal.coeff(r, r));
+  // Rows of inactive inequalities are left empty: the regularisation gives them lambda = 0.
+  const double eps = 1e-14 * std::max(diag_max, 1.0);
+  for (int r = 0; r < m; ++r) normal.coeffRef(r, r) += eps;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
+  if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd lambda = ldlt.solve(-(a_free * g_free));
+
+  const Eigen::VectorXd residual =
+      Eigen::Map<const Eigen::VectorXd>(g.data(), n) + a.transpose() * lambda;
+  double omega = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double rj = residual(j);
+    switch (state[static_cast<std::size_t>(j)]) {
+      case BoundState::kFree:
+        omega = std::max(omega, std::abs(rj));
+        break;
+      case BoundState::kAtLower:  // KKT: rj >= 0 (the bound's multiplier takes it)
+        omega = std::max(omega, std::max(0.0, -rj));
+        break;
+      case BoundState::kAtUpper:
+        omega = std::max(omega, std::max(0.0, rj));
+        break;
+    }
+  }
+  // A negative multiplier of an active inequality: its row's pull on the gradient is not
+  // allowed (moving inside would lower f); counted in the same gradient units.
+  for (int r = 0; r < m; ++r) {
+    if (!row_is_inequality[static_cast<std::size_t>(r)] || lambda(r) >= 0.0) continue;
+    double row_norm = 0.0;
+    for (Sparse::InnerIterator it(a, r); it; ++it)
+      row_norm = std::max(row_norm, std::abs(it.value()));
+    omega = std::max(omega, -lambda(r) * row_norm);
+  }
+  return omega;
+}
+
+}  // namespace helix::primitives
