@@ -124,6 +124,10 @@ primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& p
   options.zero_track_change = def.zero_track_change && !both_turning;
   // Between two level trims the maneuver keeps the altitude: the smoother closes turns and speed
   // changes in the horizontal plane (39)-(42), so a climbing turn entry would miss the way-point.
+  // Between two straight trims it ends on its start line: a straight segment (a speed change,
+  // primitive 2's climb entry and exit) cannot absorb a lateral offset.
+  options.zero_lateral_change =
+      def.zero_lateral_change && from.turn_rate == 0.0 && to.turn_rate == 0.0;
   options.zero_altitude_change = def.zero_altitude_change && from.condition.climb_rate == 0.0 &&
                                  to.condition.climb_rate == 0.0;
   auto solution = primitives::solve_maneuver(params, from, to, options);

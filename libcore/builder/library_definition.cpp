@@ -106,10 +106,11 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
   } catch (const YAML::Exception& e) {
     fail(origin, "line " + std::to_string(e.mark.line + 1), e.msg);
   }
-  check_keys(root,
-             {"library_id", "vehicle", "n_max", "turn_n_max", "zero_track_change",
-              "zero_altitude_change", "trims", "maneuver_rules", "maneuvers"},
-             origin, "");
+  check_keys(
+      root,
+      {"library_id", "vehicle", "n_max", "turn_n_max", "zero_track_change", "zero_altitude_change",
+       "zero_lateral_change", "trims", "maneuver_rules", "maneuvers"},
+      origin, "");
   LibraryDefinition def;
   if (!root["library_id"] || root["library_id"].as<std::string>().empty()) {
     fail(origin, "library_id", "missing");
@@ -140,6 +141,9 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
   }
   if (root["zero_track_change"]) {
     def.zero_track_change = root["zero_track_change"].as<bool>();
+  }
+  if (root["zero_lateral_change"]) {
+    def.zero_lateral_change = root["zero_lateral_change"].as<bool>();
   }
   if (root["zero_altitude_change"]) {
     def.zero_altitude_change = root["zero_altitude_change"].as<bool>();

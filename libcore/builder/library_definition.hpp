@@ -44,6 +44,7 @@ struct LibraryDefinition {
   double turn_n_max = 1.45;          // load-factor limit of the fastest-turn trims
   bool zero_track_change = true;     // Δχ = 0 on every maneuver (the paper's choice)
   bool zero_altitude_change = true;  // Δz = 0 on maneuvers between two level trims
+  bool zero_lateral_change = true;   // Δr·e2 = 0 (in L) on maneuvers between two straight trims
   std::vector<TrimSpec> trims;
   std::vector<ManeuverRule> rules;
   std::vector<ManeuverSpec> maneuvers;  // listed explicitly (e.g. hover <-> slow speed)

@@ -119,6 +119,11 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
     }
   }
   problem.AddResidualBlock(new DurationCost, nullptr, &tau);
+  for (std::size_t k = 0; k + 1 < nodes; ++k) {
+    al.add_inequality(
+        new MidpointPathConstraint(&params, env, s, n, options.n_max, options.power_margin),
+        {xi[k].data(), eta[k].data(), xi[k + 1].data(), eta[k + 1].data(), &tau});
+  }
   const RateVec u_scale = s.x.tail<kNu>();
   for (std::size_t k = 1; k + 1 < nodes; ++k) {
     const double f = static_cast<double>(k) / n;
@@ -147,6 +152,10 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
   if (options.zero_track_change) {
     al.add_equality(new ComponentEquality(ix::kPsi, psi_end, s.x(ix::kPsi), s.x(ix::kPsi)),
                     {xi.back().data()});
+  }
+  if (options.zero_lateral_change) {
+    const int y = ix::kR + 1;
+    al.add_equality(new ComponentEquality(y, g.x.front()(y), s.x(y), s.x(y)), {xi.back().data()});
   }
   if (options.zero_altitude_change) {
     const int z = ix::kR + 2;

@@ -23,6 +23,9 @@ struct ManeuverOptions {
   // Delta r . e3 = 0: the maneuver ends at its start altitude (for maneuvers between two level
   // trims, so that the smoother's horizontal closure (39)-(42) holds in 3-D).
   bool zero_altitude_change = false;
+  // Delta r . e2 = 0 in L: the maneuver ends on its start line (for maneuvers between two
+  // straight trims, e.g. speed changes: a straight segment cannot absorb a lateral offset).
+  bool zero_lateral_change = false;
   double max_control_rate = 1.0;  // rad/s, |u_dot| bound of all four controls (see docs)
   // Cost (26a): J = Delta t + integral of control_weight |(u - u_lin(t)) / control_reference|^2
   // + rate_weight |u_dot / rate_reference|^2 dt, u_lin the linear blend of the two trims'

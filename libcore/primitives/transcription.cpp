@@ -193,6 +193,55 @@ bool PathConstraint::Evaluate(double const* const* parameters, double* residuals
   return true;
 }
 
+bool MidpointPathConstraint::Evaluate(double const* const* parameters, double* residuals,
+                                      double** jacobians) const {
+  const StateVec x0 = s_.x.cwiseProduct(Eigen::Map<const StateVec>(parameters[0]));
+  const RateVec w0 = s_.w.cwiseProduct(Eigen::Map<const RateVec>(parameters[1]));
+  const StateVec x1 = s_.x.cwiseProduct(Eigen::Map<const StateVec>(parameters[2]));
+  const RateVec w1 = s_.w.cwiseProduct(Eigen::Map<const RateVec>(parameters[3]));
+  const double dt = s_.duration * parameters[4][0];
+  const double h = dt / n_;
+  const bool need_jac = jacobians != nullptr;
+  RhsJacobian a0, a1;
+  const StateVec f0 = full_rate(rhs(*p_, env_, x0, need_jac ? &a0 : nullptr), w0);
+  const StateVec f1 = full_rate(rhs(*p_, env_, x1, need_jac ? &a1 : nullptr), w1);
+  const StateVec xc = 0.5 * (x0 + x1) + h / 8.0 * (f0 - f1);
+  const PathOutputs o = path_outputs(*p_, env_, xc, need_jac);
+  // Scaled as PathConstraint: 0.1 g of load factor and 10 % of power are one unit.
+  residuals[0] = (o.load_factor - n_max_) / 0.1;
+  residuals[1] = (o.power_ratio - (1.0 - power_margin_)) / 0.1;
+  if (!std::isfinite(residuals[0]) || !std::isfinite(residuals[1])) return false;
+  if (!need_jac) return true;
+
+  const Mat16 id = Mat16::Identity();
+  const Mat16 dxc_dx0 = 0.5 * id + h / 8.0 * rate_jacobian(a0);
+  const Mat16 dxc_dx1 = 0.5 * id - h / 8.0 * rate_jacobian(a1);
+  const Mat16x4 e = selector();
+  const StateVec dxc_ddt = (f0 - f1) / (8.0 * n_);
+  const Eigen::Matrix<double, 1, kNz> rows[2] = {o.d_load_factor / 0.1, o.d_power_ratio / 0.1};
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Matrix<double, 1, kNz>& d = rows[i];
+    if (jacobians[0] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 1, kNz>>(jacobians[0] + i * kNz) =
+          (d * dxc_dx0).cwiseProduct(s_.x.transpose());
+    }
+    if (jacobians[1] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 1, kNu>>(jacobians[1] + i * kNu) =
+          (d * (h / 8.0) * e).cwiseProduct(s_.w.transpose());
+    }
+    if (jacobians[2] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 1, kNz>>(jacobians[2] + i * kNz) =
+          (d * dxc_dx1).cwiseProduct(s_.x.transpose());
+    }
+    if (jacobians[3] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 1, kNu>>(jacobians[3] + i * kNu) =
+          (d * (-h / 8.0) * e).cwiseProduct(s_.w.transpose());
+    }
+    if (jacobians[4] != nullptr) jacobians[4][i] = d.dot(dxc_ddt.transpose()) * s_.duration;
+  }
+  return true;
+}
+
 bool DurationCost::Evaluate(double const* const* parameters, double* residuals,
                             double** jacobians) const {
   const double tau = parameters[0][0];

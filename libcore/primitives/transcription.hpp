@@ -92,6 +92,27 @@ class PathConstraint final : public ceres::SizedCostFunction<2, kNz> {
   double power_margin_;
 };
 
+// (26f) at an element's Hermite-Simpson midpoint X_c (the state the interpolant passes through
+// between two nodes), over the scaled (X_k, w_k, X_k+1, w_k+1, Delta t): exact Jacobian by the
+// chain rule through X_c = (X_k + X_k+1)/2 + h/8 (F_k - F_k+1). With the node constraints the
+// limits hold at every sample of the maneuver, not only at the nodes.
+class MidpointPathConstraint final : public ceres::SizedCostFunction<2, kNz, kNu, kNz, kNu, 1> {
+ public:
+  MidpointPathConstraint(const vehicle::VehicleParams* p, const vehicle::Environment& env,
+                         const Scales& s, int elements, double n_max, double power_margin)
+      : p_(p), env_(env), s_(s), n_(elements), n_max_(n_max), power_margin_(power_margin) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  const vehicle::VehicleParams* p_;
+  vehicle::Environment env_;
+  Scales s_;
+  int n_;
+  double n_max_;
+  double power_margin_;
+};
+
 // One component of a node as an equality c = (X_i - target) / scale (e.g. Delta chi = 0).
 class ComponentEquality final : public ceres::SizedCostFunction<1, kNz> {
  public:

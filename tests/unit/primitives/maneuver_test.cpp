@@ -55,6 +55,7 @@ double model_load_factor(const library::ManeuverSample& m) {
   x.phi = m.attitude.phi;
   x.theta = m.attitude.theta;
   x.psi = m.attitude.psi;
+  x.r_ned = m.r_local;  // the test trims are at sea level: the maneuver starts at r = 0
   vehicle::Outputs<double> out;
   vehicle::evaluate(lynx(), x, m.controls, vehicle::Environment{}, &out);
   return out.load_factor;
@@ -111,7 +112,7 @@ TEST(Maneuver, LoadFactorStaysBelowTheLimitOnTheSamples) {
   ASSERT_FALSE(m.samples.empty());
   double worst = 0.0;
   for (const library::ManeuverSample& s : m.samples) worst = std::max(worst, model_load_factor(s));
-  EXPECT_LE(worst, m.n_max + 0.02);
+  EXPECT_LE(worst, m.n_max + 1e-6);  // imposed at the nodes and the midpoints
 }
 
 TEST(Maneuver, ActiveLoadFactorLimitHoldsOnTheSamples) {
@@ -133,7 +134,7 @@ TEST(Maneuver, ActiveLoadFactorLimitHoldsOnTheSamples) {
   std::printf("decel: n peak free %.3f (dt %.3f s), limited %.3f (dt %.3f s)\n", peak_free,
               free.maneuver.duration, peak_limited, limited.maneuver.duration);
   EXPECT_GT(peak_free, 1.3);
-  EXPECT_LE(peak_limited, 1.25 + 0.02);
+  EXPECT_LE(peak_limited, 1.25 + 1e-6);
 }
 
 TEST(Maneuver, LoadFactorLimitBelowAnEndTrimIsRefused) {

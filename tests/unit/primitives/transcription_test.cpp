@@ -2,6 +2,8 @@
 // of the defect, and the exact trim trajectory (a helix, (12), (20c)) which must have no defect.
 #include "primitives/transcription.hpp"
 
+#include "primitives/dynamics_jacobian.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,6 +66,62 @@ TEST(Transcription, DefectJacobianMatchesCentralDifferences) {
       for (int i = 0; i < kNz; ++i) {
         const double analytic = jac[b][static_cast<std::size_t>(i * sizes[b] + j)];
         worst = std::max(worst, std::abs(analytic - fd(i)) / (1.0 + std::abs(fd(i))));
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+// The midpoint path constraint: its value is the load factor / power at the Hermite-Simpson
+// midpoint computed independently (element_midpoint + path_outputs), its Jacobian central
+// differences.
+TEST(Transcription, MidpointPathConstraintMatchesTheMidpointAndCentralDifferences) {
+  const TrimSolution a = solve_trim(lynx(), request(30.0));
+  const TrimSolution b = solve_trim(lynx(), request(30.0, 0.0, 0.2));
+  ASSERT_TRUE(a.ok() && b.ok());
+  Scales s;
+  s.x.setConstant(0.5);
+  s.w.setConstant(0.2);
+  s.duration = 3.0;
+  StateVec x0 = state_of_trim(a.trim).cwiseQuotient(s.x);
+  StateVec x1 = state_of_trim(b.trim).cwiseQuotient(s.x);
+  x1(ix::kR) = 40.0;
+  RateVec w0(0.1, -0.2, 0.05, 0.3), w1(-0.1, 0.1, 0.2, -0.05);
+  double tau = 1.1;
+  const int elements = 3;
+  double* blocks[5] = {x0.data(), w0.data(), x1.data(), w1.data(), &tau};
+  const int sizes[5] = {kNz, kNu, kNz, kNu, 1};
+  const double n_max = 1.5;
+  MidpointPathConstraint c(&lynx(), {}, s, elements, n_max, 0.0);
+  std::vector<std::vector<double>> jac(5);
+  double* jp[5];
+  for (int k = 0; k < 5; ++k) {
+    jac[k].assign(static_cast<std::size_t>(2 * sizes[k]), 0.0);
+    jp[k] = jac[k].data();
+  }
+  double r[2];
+  ASSERT_TRUE(c.Evaluate(blocks, r, jp));
+  const double h = tau * s.duration / elements;
+  const StateVec xc = element_midpoint(lynx(), {}, x0.cwiseProduct(s.x), w0.cwiseProduct(s.w),
+                                       x1.cwiseProduct(s.x), w1.cwiseProduct(s.w), h);
+  const PathOutputs o = path_outputs(lynx(), {}, xc, false);
+  EXPECT_NEAR(r[0], (o.load_factor - n_max) / 0.1, 1e-12);
+  EXPECT_NEAR(r[1], (o.power_ratio - 1.0) / 0.1, 1e-12);
+  double worst = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    for (int j = 0; j < sizes[k]; ++j) {
+      const double step = 1e-6;
+      const double keep = blocks[k][j];
+      double rp[2], rm[2];
+      blocks[k][j] = keep + step;
+      c.Evaluate(blocks, rp, nullptr);
+      blocks[k][j] = keep - step;
+      c.Evaluate(blocks, rm, nullptr);
+      blocks[k][j] = keep;
+      for (int i = 0; i < 2; ++i) {
+        const double fd = (rp[i] - rm[i]) / (2 * step);
+        const double analytic = jac[k][static_cast<std::size_t>(i * sizes[k] + j)];
+        worst = std::max(worst, std::abs(analytic - fd) / (1.0 + std::abs(fd)));
       }
     }
   }
