@@ -4,7 +4,7 @@
 #   1. the topic contract and a DDS loopback check;
 #   2. the Lynx flight-dynamics model: a trim sweep and the hover modes;
 #   3. the paper's motion library (section IV-A), built with Ceres and verified with
-#      CVODE (about 15-25 min on 2 cores the first time; reused afterwards);
+#      CVODE (about 9 min on 2 cores the first time; reused while its inputs are unchanged);
 #   4. the reference mission of section IV-C planned in the three modes, and a plot.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,11 +23,16 @@ echo "== 2. The Lynx model: trim sweep 0-70 m/s and the hover modes"
 "$HELIX" model linearize --vehicle "$ROOT/libcore/vehicle/data/lynx.yaml" --speed 0
 
 echo "== 3. The paper's motion library (deploy/library/lynx-paper.yaml)"
-LIBRARY="$OUT/lynx-paper.helixlib"
+# Cached under a key of everything the solution depends on (definition, vehicle data, model
+# and solver sources), so an edit to any of them rebuilds the library.
+KEY="$(cat "$ROOT/deploy/library/lynx-paper.yaml" "$ROOT/libcore/vehicle/data/lynx.yaml" \
+  "$ROOT"/libcore/vehicle/*.?pp "$ROOT"/libcore/primitives/*.?pp "$ROOT"/libcore/builder/*.?pp \
+  | sha256sum | cut -c1-12)"
+LIBRARY="$OUT/lynx-paper-$KEY.helixlib"
 if [ ! -f "$LIBRARY" ]; then
   "$HELIX" library build --definition "$ROOT/deploy/library/lynx-paper.yaml" --out "$LIBRARY"
 else
-  echo "reusing $LIBRARY (delete it to rebuild)"
+  echo "reusing $LIBRARY (same definition, vehicle data and solver sources)"
 fi
 "$HELIX" library info "$LIBRARY"
 
