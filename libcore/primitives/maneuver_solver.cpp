@@ -265,9 +265,14 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   // re-simulation then judges the grid: a failed verification refines further while the cap
   // allows. At the cap a converged, settled solution whose finer-grid defect stays above the
   // tolerance (a steep model feature, e.g. the tail entering the rotor wake) is accepted only
-  // if it verifies. Bounded: at most log2(max_elements / initial_elements) + 1 grids.
+  // if it verifies. A failed verification may refine past max_elements, up to
+  // max_elements_verification. Bounded: at most log2(max_elements_verification /
+  // initial_elements) + 1 grids.
   bool refined = false;
   bool verified = false;
+  Grid good;  // the last grid that converged with a finer defect in tolerance
+  std::size_t good_level = 0;
+  bool have_good = false;
   for (;;) {
     const GridLevel level = solve_on_grid(params, options, s, u_from, u_to, to.attitude.psi, g);
     const bool duration_settled =
@@ -276,6 +281,11 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
     out.levels.push_back(level);
     m.report.iterations += level.al.inner_iterations;
     m.report.outer_iterations += level.al.outer_iterations;
+    if (level.al.converged && level.finer_defect <= options.refinement_tolerance) {
+      good = g;
+      good_level = out.levels.size() - 1;
+      have_good = true;
+    }
     const bool at_cap = 2 * g.elements() > options.max_elements;
     const bool fine_enough = level.al.converged && duration_settled &&
                              level.finer_defect <= options.refinement_tolerance;
@@ -288,15 +298,36 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
       describe(params, options.environment, g, from, to, &m);
       m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
       verified = true;
-      if (m.verification.passed || at_cap) {
+      const bool verification_cap = 2 * g.elements() > options.max_elements_verification;
+      if (m.verification.passed || verification_cap) {
         refined = m.verification.passed;
         break;
       }
+      g = subdivide(params, options.environment, g);
+      verified = false;
+      continue;
     }
     if (at_cap) break;
     g = subdivide(params, options.environment, g);
+    verified = false;
   }
-  const GridLevel& last = out.levels.back();
+  std::size_t final_level = out.levels.size() - 1;
+  // A finer grid that did not converge (the solution changed character there, e.g. a path
+  // constraint became active) falls back to the last grid that converged with its finer defect
+  // in tolerance, if that one verifies: its Delta t may still move by more than 1 %.
+  if (!refined && options.verify && have_good && !out.levels.back().al.converged) {
+    describe(params, options.environment, good, from, to, &m);
+    const library::ManeuverVerification check =
+        verify_maneuver(params, options.environment, good, to, m, options.verification);
+    if (check.passed) {
+      g = good;
+      final_level = good_level;
+      m.verification = check;
+      verified = true;
+      refined = true;
+    }
+  }
+  const GridLevel& last = out.levels[final_level];
   m.report.grid_elements = g.elements();
   m.report.constraint_violation = last.al.violation;
   m.report.optimality = last.al.optimality;

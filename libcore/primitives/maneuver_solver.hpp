@@ -39,6 +39,7 @@ struct ManeuverOptions {
   double initial_duration = 0.0;  // s, 0: estimated from the two trims
   int initial_elements = 2;
   int max_elements = 128;
+  int max_elements_verification = 256;  // a failed verification refines up to this grid
   // Refinement stop: the solution re-evaluated on the uniformly subdivided grid has a max scaled
   // defect <= refinement_tolerance, and Delta t changed by <= duration_tolerance (relative)
   // from the previous grid; then the CVODE verification, which refines further on failure.

@@ -57,6 +57,7 @@ void BM_ManeuverLevelToTurn30(benchmark::State& state) {
   const library::Trim to = solve_trim(lynx(), request(30.0, 0.0, 0.2)).trim;
   ManeuverOptions o;
   o.max_elements = static_cast<int>(state.range(0));
+  o.max_elements_verification = o.max_elements;
   ManeuverSolution s;
   for (auto _ : state) {
     s = solve_maneuver(lynx(), from, to, o);

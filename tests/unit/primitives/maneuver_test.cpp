@@ -38,6 +38,7 @@ const library::Trim& turn30() {
 ManeuverOptions coarse() {
   ManeuverOptions o;
   o.max_elements = 16;
+  o.max_elements_verification = 16;
   o.refinement_tolerance = 0.5;
   return o;
 }
@@ -151,9 +152,11 @@ TEST(Maneuver, RefiningTheGridReducesTheTranscriptionError) {
   // position error must shrink from the 4- to the 8-element solution.
   ManeuverOptions o4 = coarse();
   o4.max_elements = 8;
+  o4.max_elements_verification = 8;
   o4.refinement_tolerance = 0.0;  // stop on max_elements
   ManeuverOptions o8 = o4;
   o8.max_elements = 16;
+  o8.max_elements_verification = 16;
   const ManeuverSolution s4 = solve_maneuver(lynx(), level30(), turn30(), o4);
   const ManeuverSolution s8 = solve_maneuver(lynx(), level30(), turn30(), o8);
   ASSERT_EQ(s4.grid.elements(), 8);
