@@ -44,3 +44,10 @@ target_compile_definitions(helix_test_sim_service PRIVATE
   HELIX_SIM_DRIVER_PATH="$<TARGET_FILE:helix_sim_driver>")
 add_dependencies(helix_test_sim_service helix-sim helix-replay helix_sim_driver)
 gtest_discover_tests(helix_test_sim_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS integration)
+
+# The reference mission on a Ceres-built library (about 3 min on one core: 8 maneuvers).
+add_test(NAME integration.ReferenceMissionOnACeresLibrary
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_mission_test.sh $<TARGET_FILE:helix>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
+  TIMEOUT 900 LABELS "integration;slow")
