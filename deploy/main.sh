@@ -4,7 +4,7 @@
 #   1. the topic contract and a DDS loopback check;
 #   2. the Lynx flight-dynamics model: a trim sweep and the hover modes;
 #   3. the paper's motion library (section IV-A), built with Ceres and verified with
-#      CVODE (about 9 min on 2 cores the first time; reused while its inputs are unchanged);
+#      CVODE (about 6 min on 2 cores the first time; reused while its inputs are unchanged);
 #   4. the reference mission of section IV-C planned in the three modes, and a plot.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -1,5 +1,5 @@
-// Least-squares multipliers from the normal equations (A_F A_F^T + eps I) lambda = -A_F g_F over
-// the free columns F (sparse LDL^T), then the projected KKT residual.
+// Least-squares multipliers over the free columns F from a sparse LDL^T of the augmented
+// system, then the projected KKT residual.
 #include "primitives/kkt_residual.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -100,15 +100,30 @@ double kkt_residual(ceres::Problem& problem, const std::vector<ceres::ResidualBl
     if (state[static_cast<std::size_t>(j)] != BoundState::kFree) g_free(j) = 0.0;
   }
 
-  Eigen::SparseMatrix<double> normal = (a_free * a_free.transpose()).eval();
+  // The least-squares problem min |g_F + A_F^T lambda| through its augmented (quasi-definite)
+  // system [[I, A_F^T], [A_F, -delta I]] [r; mu] = [g_F; 0], lambda = -mu: the normal equations
+  // A_F A_F^T would be dense (every defect row depends on Delta t); here the Delta t column is
+  // a single dense row and column that the AMD ordering eliminates last. delta regularises the
+  // empty rows of inactive inequalities (lambda = 0 there).
   double diag_max = 0.0;
-  for (int r = 0; r < m; ++r) diag_max = std::max(diag_max, normal.coeff(r, r));
-  // Rows of inactive inequalities are left empty: the regularisation gives them lambda = 0.
-  const double eps = 1e-14 * std::max(diag_max, 1.0);
-  for (int r = 0; r < m; ++r) normal.coeffRef(r, r) += eps;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
+  for (int r = 0; r < m; ++r) diag_max = std::max(diag_max, a_free.row(r).squaredNorm());
+  const double delta = 1e-14 * std::max(diag_max, 1.0);
+  std::vector<Eigen::Triplet<double>> k_entries;
+  k_entries.reserve(2 * free_entries.size() + static_cast<std::size_t>(n + m));
+  for (int j = 0; j < n; ++j) k_entries.emplace_back(j, j, 1.0);
+  for (int r = 0; r < m; ++r) k_entries.emplace_back(n + r, n + r, -delta);
+  for (const Eigen::Triplet<double>& t : free_entries) {
+    k_entries.emplace_back(n + t.row(), t.col(), t.value());
+    k_entries.emplace_back(t.col(), n + t.row(), t.value());
+  }
+  Eigen::SparseMatrix<double> kkt(n + m, n + m);
+  kkt.setFromTriplets(k_entries.begin(), k_entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(kkt);
   if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
-  const Eigen::VectorXd lambda = ldlt.solve(-(a_free * g_free));
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
+  rhs.head(n) = g_free;
+  const Eigen::VectorXd solution = ldlt.solve(rhs);
+  const Eigen::VectorXd lambda = -solution.tail(m);
 
   const Eigen::VectorXd residual =
       Eigen::Map<const Eigen::VectorXd>(g.data(), n) + a.transpose() * lambda;

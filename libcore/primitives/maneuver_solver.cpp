@@ -265,9 +265,9 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   // re-simulation then judges the grid: a failed verification refines further while the cap
   // allows. At the cap a converged, settled solution whose finer-grid defect stays above the
   // tolerance (a steep model feature, e.g. the tail entering the rotor wake) is accepted only
-  // if it verifies. A failed verification may refine past max_elements, up to
-  // max_elements_verification. Bounded: at most log2(max_elements_verification /
-  // initial_elements) + 1 grids.
+  // if it verifies. A failed verification, or a converged solution whose Delta t has not
+  // settled at the cap, may refine past max_elements, up to max_elements_verification. Bounded: at
+  // most log2(max_elements_verification / initial_elements) + 1 grids.
   bool refined = false;
   bool verified = false;
   Grid good;  // the last grid that converged with a finer defect in tolerance
@@ -307,7 +307,11 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
       verified = false;
       continue;
     }
-    if (at_cap) break;
+    // At the cap a converged solution not yet accepted (Delta t still moving) also gets the
+    // refinements up to max_elements_verification.
+    if (at_cap && (!level.al.converged || 2 * g.elements() > options.max_elements_verification)) {
+      break;
+    }
     g = subdivide(params, options.environment, g);
     verified = false;
   }
