@@ -35,6 +35,16 @@ Mat16x4 selector() {
   return e;
 }
 
+// (26f) scaled so that 0.1 g of load factor and 10 % of power are one unit: the residuals
+// g <= 0 and their gradient rows (d/dX, unscaled X) of a node or midpoint.
+constexpr double kPathUnit = 0.1;
+
+bool path_residuals(const PathOutputs& o, double n_max, double power_margin, double* g) {
+  g[0] = (o.load_factor - n_max) / kPathUnit;
+  g[1] = (o.power_ratio - (1.0 - power_margin)) / kPathUnit;
+  return std::isfinite(g[0]) && std::isfinite(g[1]);
+}
+
 }  // namespace
 
 StateVec element_midpoint(const vehicle::VehicleParams& p, const vehicle::Environment& env,
@@ -180,14 +190,11 @@ bool PathConstraint::Evaluate(double const* const* parameters, double* residuals
   const StateVec x = s_.x.cwiseProduct(Eigen::Map<const StateVec>(parameters[0]));
   const bool need_jac = jacobians != nullptr && jacobians[0] != nullptr;
   const PathOutputs o = path_outputs(*p_, env_, x, need_jac);
-  // Scaled so that 0.1 g of load factor and 10 % of power are one unit.
-  residuals[0] = (o.load_factor - n_max_) / 0.1;
-  residuals[1] = (o.power_ratio - (1.0 - power_margin_)) / 0.1;
-  if (!std::isfinite(residuals[0]) || !std::isfinite(residuals[1])) return false;
+  if (!path_residuals(o, n_max_, power_margin_, residuals)) return false;
   if (need_jac) {
     for (int k = 0; k < kNz; ++k) {
-      jacobians[0][k] = o.d_load_factor(k) * s_.x(k) / 0.1;
-      jacobians[0][kNz + k] = o.d_power_ratio(k) * s_.x(k) / 0.1;
+      jacobians[0][k] = o.d_load_factor(k) * s_.x(k) / kPathUnit;
+      jacobians[0][kNz + k] = o.d_power_ratio(k) * s_.x(k) / kPathUnit;
     }
   }
   return true;
@@ -207,10 +214,7 @@ bool MidpointPathConstraint::Evaluate(double const* const* parameters, double* r
   const StateVec f1 = full_rate(rhs(*p_, env_, x1, need_jac ? &a1 : nullptr), w1);
   const StateVec xc = 0.5 * (x0 + x1) + h / 8.0 * (f0 - f1);
   const PathOutputs o = path_outputs(*p_, env_, xc, need_jac);
-  // Scaled as PathConstraint: 0.1 g of load factor and 10 % of power are one unit.
-  residuals[0] = (o.load_factor - n_max_) / 0.1;
-  residuals[1] = (o.power_ratio - (1.0 - power_margin_)) / 0.1;
-  if (!std::isfinite(residuals[0]) || !std::isfinite(residuals[1])) return false;
+  if (!path_residuals(o, n_max_, power_margin_, residuals)) return false;
   if (!need_jac) return true;
 
   const Mat16 id = Mat16::Identity();
@@ -218,7 +222,8 @@ bool MidpointPathConstraint::Evaluate(double const* const* parameters, double* r
   const Mat16 dxc_dx1 = 0.5 * id - h / 8.0 * rate_jacobian(a1);
   const Mat16x4 e = selector();
   const StateVec dxc_ddt = (f0 - f1) / (8.0 * n_);
-  const Eigen::Matrix<double, 1, kNz> rows[2] = {o.d_load_factor / 0.1, o.d_power_ratio / 0.1};
+  const Eigen::Matrix<double, 1, kNz> rows[2] = {o.d_load_factor / kPathUnit,
+                                                 o.d_power_ratio / kPathUnit};
   for (int i = 0; i < 2; ++i) {
     const Eigen::Matrix<double, 1, kNz>& d = rows[i];
     if (jacobians[0] != nullptr) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "kinematics/rotation.hpp"
 #include "test_support.hpp"
@@ -27,105 +29,88 @@ StateVec state_of_trim(const library::Trim& t) {
   return pack(x, t.controls);
 }
 
-TEST(Transcription, DefectJacobianMatchesCentralDifferences) {
-  const TrimSolution a = solve_trim(lynx(), request(30.0));
-  const TrimSolution b = solve_trim(lynx(), request(30.0, 0.0, 0.2));
-  ASSERT_TRUE(a.ok() && b.ok());
+// An element between the 30 m/s level trim and the 0.2 rad/s turn, with rates and Delta t off
+// any solution, in scaled variables (scales 0.5 / 0.2 / 3 s).
+struct ElementPoint {
   Scales s;
-  s.x.setConstant(0.5);
-  s.w.setConstant(0.2);
-  s.duration = 3.0;
-  StateVec x0 = state_of_trim(a.trim).cwiseQuotient(s.x);
-  StateVec x1 = state_of_trim(b.trim).cwiseQuotient(s.x);
-  x1(ix::kR) = 40.0;
-  RateVec w0(0.1, -0.2, 0.05, 0.3), w1(-0.1, 0.1, 0.2, -0.05), wc(0.3, 0.2, -0.1, 0.0);
+  StateVec x0, x1;
+  RateVec w0{0.1, -0.2, 0.05, 0.3}, w1{-0.1, 0.1, 0.2, -0.05}, wc{0.3, 0.2, -0.1, 0.0};
   double tau = 1.1;
-  double* blocks[6] = {x0.data(), w0.data(), x1.data(), w1.data(), wc.data(), &tau};
-  const int sizes[6] = {kNz, kNu, kNz, kNu, kNu, 1};
-  HermiteSimpsonDefect defect(&lynx(), {}, s, 3);
-  std::vector<std::vector<double>> jac(6);
-  double* jp[6];
-  for (int b = 0; b < 6; ++b) {
-    jac[b].assign(static_cast<std::size_t>(kNz * sizes[b]), 0.0);
+  bool trims_ok = false;
+  ElementPoint() {
+    s.x.setConstant(0.5);
+    s.w.setConstant(0.2);
+    s.duration = 3.0;
+    const TrimSolution a = solve_trim(lynx(), request(30.0));
+    const TrimSolution b = solve_trim(lynx(), request(30.0, 0.0, 0.2));
+    trims_ok = a.ok() && b.ok();
+    x0 = state_of_trim(a.trim).cwiseQuotient(s.x);
+    x1 = state_of_trim(b.trim).cwiseQuotient(s.x);
+    x1(ix::kR) = 40.0;
+  }
+};
+
+// Max over the Jacobian's entries of |analytic - central difference| / (1 + |difference|).
+double worst_jacobian_error(const ceres::CostFunction& f, double* const* blocks) {
+  const std::vector<int32_t>& sizes = f.parameter_block_sizes();
+  const std::size_t rows = static_cast<std::size_t>(f.num_residuals());
+  std::vector<std::vector<double>> jac(sizes.size());
+  std::vector<double*> jp(sizes.size());
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    jac[b].assign(rows * static_cast<std::size_t>(sizes[b]), 0.0);
     jp[b] = jac[b].data();
   }
-  StateVec r;
-  ASSERT_TRUE(defect.Evaluate(blocks, r.data(), jp));
+  std::vector<double> r(rows), rp(rows), rm(rows);
+  if (!f.Evaluate(blocks, r.data(), jp.data())) return std::numeric_limits<double>::infinity();
   double worst = 0.0;
-  for (int b = 0; b < 6; ++b) {
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
     for (int j = 0; j < sizes[b]; ++j) {
       const double step = 1e-6;
       const double keep = blocks[b][j];
-      StateVec rp, rm;
       blocks[b][j] = keep + step;
-      defect.Evaluate(blocks, rp.data(), nullptr);
+      f.Evaluate(blocks, rp.data(), nullptr);
       blocks[b][j] = keep - step;
-      defect.Evaluate(blocks, rm.data(), nullptr);
+      f.Evaluate(blocks, rm.data(), nullptr);
       blocks[b][j] = keep;
-      const StateVec fd = (rp - rm) / (2 * step);
-      for (int i = 0; i < kNz; ++i) {
-        const double analytic = jac[b][static_cast<std::size_t>(i * sizes[b] + j)];
-        worst = std::max(worst, std::abs(analytic - fd(i)) / (1.0 + std::abs(fd(i))));
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double fd = (rp[i] - rm[i]) / (2 * step);
+        const double analytic =
+            jac[b][i * static_cast<std::size_t>(sizes[b]) + static_cast<std::size_t>(j)];
+        worst = std::max(worst, std::abs(analytic - fd) / (1.0 + std::abs(fd)));
       }
     }
   }
-  EXPECT_LT(worst, 1e-5);
+  return worst;
+}
+
+TEST(Transcription, DefectJacobianMatchesCentralDifferences) {
+  ElementPoint e;
+  ASSERT_TRUE(e.trims_ok);
+  double* blocks[6] = {e.x0.data(), e.w0.data(), e.x1.data(), e.w1.data(), e.wc.data(), &e.tau};
+  const HermiteSimpsonDefect defect(&lynx(), {}, e.s, 3);
+  EXPECT_LT(worst_jacobian_error(defect, blocks), 1e-5);
 }
 
 // The midpoint path constraint: its value is the load factor / power at the Hermite-Simpson
 // midpoint computed independently (element_midpoint + path_outputs), its Jacobian central
 // differences.
 TEST(Transcription, MidpointPathConstraintMatchesTheMidpointAndCentralDifferences) {
-  const TrimSolution a = solve_trim(lynx(), request(30.0));
-  const TrimSolution b = solve_trim(lynx(), request(30.0, 0.0, 0.2));
-  ASSERT_TRUE(a.ok() && b.ok());
-  Scales s;
-  s.x.setConstant(0.5);
-  s.w.setConstant(0.2);
-  s.duration = 3.0;
-  StateVec x0 = state_of_trim(a.trim).cwiseQuotient(s.x);
-  StateVec x1 = state_of_trim(b.trim).cwiseQuotient(s.x);
-  x1(ix::kR) = 40.0;
-  RateVec w0(0.1, -0.2, 0.05, 0.3), w1(-0.1, 0.1, 0.2, -0.05);
-  double tau = 1.1;
+  ElementPoint e;
+  ASSERT_TRUE(e.trims_ok);
   const int elements = 3;
-  double* blocks[5] = {x0.data(), w0.data(), x1.data(), w1.data(), &tau};
-  const int sizes[5] = {kNz, kNu, kNz, kNu, 1};
   const double n_max = 1.5;
-  MidpointPathConstraint c(&lynx(), {}, s, elements, n_max, 0.0);
-  std::vector<std::vector<double>> jac(5);
-  double* jp[5];
-  for (int k = 0; k < 5; ++k) {
-    jac[k].assign(static_cast<std::size_t>(2 * sizes[k]), 0.0);
-    jp[k] = jac[k].data();
-  }
+  double* blocks[5] = {e.x0.data(), e.w0.data(), e.x1.data(), e.w1.data(), &e.tau};
+  const MidpointPathConstraint c(&lynx(), {}, e.s, elements, n_max, 0.0);
   double r[2];
-  ASSERT_TRUE(c.Evaluate(blocks, r, jp));
-  const double h = tau * s.duration / elements;
-  const StateVec xc = element_midpoint(lynx(), {}, x0.cwiseProduct(s.x), w0.cwiseProduct(s.w),
-                                       x1.cwiseProduct(s.x), w1.cwiseProduct(s.w), h);
+  ASSERT_TRUE(c.Evaluate(blocks, r, nullptr));
+  const double h = e.tau * e.s.duration / elements;
+  const StateVec xc =
+      element_midpoint(lynx(), {}, e.x0.cwiseProduct(e.s.x), e.w0.cwiseProduct(e.s.w),
+                       e.x1.cwiseProduct(e.s.x), e.w1.cwiseProduct(e.s.w), h);
   const PathOutputs o = path_outputs(lynx(), {}, xc, false);
   EXPECT_NEAR(r[0], (o.load_factor - n_max) / 0.1, 1e-12);
   EXPECT_NEAR(r[1], (o.power_ratio - 1.0) / 0.1, 1e-12);
-  double worst = 0.0;
-  for (int k = 0; k < 5; ++k) {
-    for (int j = 0; j < sizes[k]; ++j) {
-      const double step = 1e-6;
-      const double keep = blocks[k][j];
-      double rp[2], rm[2];
-      blocks[k][j] = keep + step;
-      c.Evaluate(blocks, rp, nullptr);
-      blocks[k][j] = keep - step;
-      c.Evaluate(blocks, rm, nullptr);
-      blocks[k][j] = keep;
-      for (int i = 0; i < 2; ++i) {
-        const double fd = (rp[i] - rm[i]) / (2 * step);
-        const double analytic = jac[k][static_cast<std::size_t>(i * sizes[k] + j)];
-        worst = std::max(worst, std::abs(analytic - fd) / (1.0 + std::abs(fd)));
-      }
-    }
-  }
-  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(worst_jacobian_error(c, blocks), 1e-5);
 }
 
 TEST(Transcription, ExactTrimHelixHasNoDefect) {
