@@ -1,7 +1,8 @@
 // The motion library of section II-D: trims T_i (eqs 10-20) and maneuvers M_ij (26-30)
 // with their describing quantities and sampled histories, and the connectivity queries
 // the smoother needs. Plain data: solvers fill it (libcore/primitives), the smoother
-// reads it (libcore/smoother), library_file.hpp stores it.
+// reads it (libcore/smoother), validation.hpp checks it, library_codec.hpp and library_file.hpp
+// store it.
 #pragma once
 
 #include <cstdint>

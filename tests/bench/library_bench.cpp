@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "library/library_file.hpp"
+#include "library/library_codec.hpp"
+#include "library/validation.hpp"
 
 namespace helix::library {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "fixtures.hpp"
-#include "library/library_file.hpp"
 #include "library/motion_library.hpp"
+#include "library/validation.hpp"
 
 namespace helix::library {
 namespace {
