@@ -1,5 +1,6 @@
 # libcore: pure computation. No DDS, no threads, no clocks; plain structs in and out.
 # One folder, one target per module; a module depends only on modules listed before it.
+add_subdirectory(config)
 add_subdirectory(kinematics)
 add_subdirectory(vehicle)
 add_subdirectory(library)

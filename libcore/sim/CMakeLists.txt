@@ -15,4 +15,4 @@ target_include_directories(helix_sim PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_sim
   PUBLIC helix_vehicle helix_kinematics SUNDIALS::cvode SUNDIALS::nvecserial
          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense yaml-cpp
-  PRIVATE helix_warnings)
+  PRIVATE helix_config helix_warnings)

@@ -3,9 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <initializer_list>
-#include <sstream>
+
+#include "config/yaml_fields.hpp"
 
 namespace helix::sim {
 
@@ -13,60 +12,45 @@ namespace {
 
 class Reader {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+  using Fields = config::YamlFields<SimConfigError>;
+
+  explicit Reader(std::string origin) : fields_(std::move(origin)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw SimConfigError(origin_ + ": " + path + ": " + what);
+    fields_.fail(path, what);
   }
 
+  YAML::Node parse(const std::string& text) const { return fields_.parse(text, "not valid YAML"); }
+
   // Checks that `node` is a map with keys among `allowed`.
-  void keys(const YAML::Node& node, const std::string& path,
-            std::initializer_list<const char*> allowed) const {
+  void keys(const YAML::Node& node, const std::string& path, config::Keys allowed) const {
     if (!node.IsMap()) fail(path.empty() ? "(top level)" : path, "must be a mapping");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      bool known = false;
-      std::string list;
-      for (const char* a : allowed) {
-        known = known || key == a;
-        list += list.empty() ? a : std::string(", ") + a;
-      }
-      if (!known) fail(join(path, key), "unknown key (expected one of: " + list + ")");
-    }
+    fields_.reject_unknown_keys(node, path, allowed, config::UnknownKey::kNameAndAllowed);
   }
 
   static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    return Fields::join(path, key);
   }
 
   template <class T>
   void read(const YAML::Node& parent, const std::string& path, const char* key, T* out) const {
     const YAML::Node node = parent[key];
-    if (!node) return;
-    try {
-      *out = node.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(join(path, key), "wrong type");
-    }
+    if (node) *out = fields_.as<T>(node, join(path, key), "wrong type");
   }
 
   void read_vec3(const YAML::Node& parent, const std::string& path, const char* key,
                  Vec3* out) const {
     const YAML::Node node = parent[key];
     if (!node) return;
-    if (!node.IsSequence() || node.size() != 3)
-      fail(join(path, key), "must be a list of 3 numbers");
+    const std::string field = join(path, key);
+    if (!node.IsSequence() || node.size() != 3) fail(field, "must be a list of 3 numbers");
     for (int i = 0; i < 3; ++i) {
-      try {
-        (*out)[i] = node[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(join(path, key), "must be a list of 3 numbers");
-      }
+      (*out)[i] = fields_.as<double>(node[i], field, "must be a list of 3 numbers");
     }
   }
 
  private:
-  std::string origin_;
+  Fields fields_;
 };
 
 void read_timing(const Reader& r, const YAML::Node& n, const std::string& p, SensorTiming* t) {
@@ -98,7 +82,7 @@ void read_noise(const Reader& r, const YAML::Node& parent, const std::string& pa
 }
 
 const YAML::Node child(const Reader& r, const YAML::Node& parent, const std::string& path,
-                       const char* key, std::initializer_list<const char*> allowed) {
+                       const char* key, config::Keys allowed) {
   const YAML::Node n = parent[key];
   if (n) r.keys(n, Reader::join(path, key), allowed);
   return n;
@@ -282,15 +266,10 @@ SimConfig ideal_config() {
 }
 
 SimConfig parse_sim_config(const std::string& text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SimConfigError(origin + ": not valid YAML: " + e.what());
-  }
+  const Reader r(origin);
+  const YAML::Node root = r.parse(text);
   SimConfig c;
   if (root.IsNull()) return c;
-  const Reader r(origin);
   r.keys(root, "",
          {"control_rate_hz", "seed", "integrator", "actuators", "sensors", "turbulence", "wind_ned",
           "environment"});
@@ -317,11 +296,7 @@ SimConfig parse_sim_config(const std::string& text, const std::string& origin) {
 }
 
 SimConfig load_sim_config(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw SimConfigError(path + ": cannot open");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_sim_config(text.str(), path);
+  return parse_sim_config(config::read_text_file<SimConfigError>(path, "cannot open"), path);
 }
 
 }  // namespace helix::sim

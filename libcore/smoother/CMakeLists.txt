@@ -19,4 +19,4 @@ add_library(helix_smoother STATIC
   mission_file.cpp)
 target_include_directories(helix_smoother PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_smoother PUBLIC helix_library helix_kinematics Eigen3::Eigen yaml-cpp
-                                     PRIVATE helix_warnings)
+                                     PRIVATE helix_config helix_warnings)

@@ -3,37 +3,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
-#include <fstream>
-#include <sstream>
+#include "config/yaml_fields.hpp"
 
 namespace helix::smoother {
 namespace {
 
-[[noreturn]] void error(const std::string& origin, const std::string& field,
-                        const std::string& what) {
-  throw MissionFileError(origin + ": " + field + ": " + what);
-}
-
-double number(const YAML::Node& node, const std::string& origin, const std::string& field) {
-  if (!node.IsScalar()) error(origin, field, "expected a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    error(origin, field, "expected a number, got '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(value)) error(origin, field, "must be finite");
-  return value;
-}
-
-bool boolean(const YAML::Node& node, const std::string& origin, const std::string& field) {
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
-    error(origin, field, "expected true or false");
-  }
-}
+using Fields = config::YamlFields<MissionFileError>;
 
 }  // namespace
 
@@ -63,12 +38,8 @@ Mission MissionFile::mission() const {
 }
 
 MissionFile parse_mission(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw MissionFileError(origin + ": not valid YAML: " + e.what());
-  }
+  const Fields f(origin);
+  const YAML::Node root = f.parse(yaml_text, "not valid YAML");
   if (!root.IsMap()) throw MissionFileError(origin + ": expected a map of mission fields");
   MissionFile m;
   for (const auto& item : root) {
@@ -77,36 +48,35 @@ MissionFile parse_mission(const std::string& yaml_text, const std::string& origi
     if (key == "name") {
       m.name = v.as<std::string>();
     } else if (key == "waypoints") {
-      if (!v.IsSequence()) error(origin, key, "expected a list of [north, east, down]");
+      if (!v.IsSequence()) f.fail(key, "expected a list of [north, east, down]");
       for (std::size_t i = 0; i < v.size(); ++i) {
-        const std::string field = key + "[" + std::to_string(i) + "]";
+        const std::string field = Fields::at(key, i);
         if (!v[i].IsSequence() || v[i].size() != 3) {
-          error(origin, field, "expected 3 numbers [north, east, down]");
+          f.fail(field, "expected 3 numbers [north, east, down]");
         }
-        m.waypoints_ned.emplace_back(number(v[i][0], origin, field + "[0]"),
-                                     number(v[i][1], origin, field + "[1]"),
-                                     number(v[i][2], origin, field + "[2]"));
+        m.waypoints_ned.emplace_back(f.number(v[i][0], Fields::at(field, 0)),
+                                     f.number(v[i][1], Fields::at(field, 1)),
+                                     f.number(v[i][2], Fields::at(field, 2)));
       }
     } else if (key == "speeds") {
       if (v.IsScalar()) {
-        m.speeds.push_back(number(v, origin, key));
+        m.speeds.push_back(f.number(v, key));
       } else if (v.IsSequence()) {
-        for (std::size_t i = 0; i < v.size(); ++i) {
-          m.speeds.push_back(number(v[i], origin, key + "[" + std::to_string(i) + "]"));
-        }
+        for (std::size_t i = 0; i < v.size(); ++i)
+          m.speeds.push_back(f.number(v[i], Fields::at(key, i)));
       } else {
-        error(origin, key, "expected a number or a list of numbers (m/s)");
+        f.fail(key, "expected a number or a list of numbers (m/s)");
       }
     } else if (key == "initial_speed") {
-      m.initial_speed = number(v, origin, key);
+      m.initial_speed = f.number(v, key);
     } else if (key == "final_speed") {
-      m.final_speed = number(v, origin, key);
+      m.final_speed = f.number(v, key);
     } else if (key == "hover_start") {
-      m.hover_start = boolean(v, origin, key);
+      m.hover_start = f.boolean(v, key);
     } else if (key == "hover_end") {
-      m.hover_end = boolean(v, origin, key);
+      m.hover_end = f.boolean(v, key);
     } else if (key == "hover_time") {
-      m.hover_time = number(v, origin, key);
+      m.hover_time = f.number(v, key);
     } else if (key == "strategy") {
       try {
         m.options.strategy = parse_strategy(v.as<std::string>());
@@ -120,31 +90,26 @@ MissionFile parse_mission(const std::string& yaml_text, const std::string& origi
         throw MissionFileError(origin + ": " + e.what());
       }
     } else if (key == "cosine_support") {
-      m.options.cosine_support = number(v, origin, key);
+      m.options.cosine_support = f.number(v, key);
     } else if (key == "sample_period") {
-      m.options.sample_period = number(v, origin, key);
-      if (!(m.options.sample_period > 0.0)) error(origin, key, "must be > 0");
+      m.options.sample_period = f.number(v, key);
+      if (!(m.options.sample_period > 0.0)) f.fail(key, "must be > 0");
     } else {
-      error(origin, key, "unknown field");
+      f.fail(key, "unknown field");
     }
   }
-  if (m.waypoints_ned.size() < 2) error(origin, "waypoints", "need at least 2 way-points");
+  if (m.waypoints_ned.size() < 2) f.fail("waypoints", "need at least 2 way-points");
   const std::size_t segments = m.waypoints_ned.size() - 1;
   if (m.speeds.size() == 1 && segments > 1) m.speeds.assign(segments, m.speeds[0]);
   if (m.speeds.size() != segments) {
-    error(origin, "speeds",
-          "expected " + std::to_string(segments) + " speeds (one per segment), got " +
-              std::to_string(m.speeds.size()));
+    f.fail("speeds", "expected " + std::to_string(segments) + " speeds (one per segment), got " +
+                         std::to_string(m.speeds.size()));
   }
   return m;
 }
 
 MissionFile load_mission_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MissionFileError(path + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_mission(text.str(), path);
+  return parse_mission(config::read_text_file<MissionFileError>(path, "cannot open"), path);
 }
 
 }  // namespace helix::smoother

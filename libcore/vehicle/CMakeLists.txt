@@ -4,7 +4,7 @@
 add_library(helix_vehicle_core STATIC vehicle_file.cpp trim.cpp linearize.cpp)
 target_include_directories(helix_vehicle_core PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_vehicle_core PUBLIC helix_kinematics Eigen3::Eigen yaml-cpp Ceres::ceres
-                                         PRIVATE helix_warnings)
+                                         PRIVATE helix_config helix_warnings)
 
 add_library(helix_vehicle INTERFACE)
 target_link_libraries(helix_vehicle INTERFACE helix_vehicle_core)

@@ -5,11 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
+
+#include "config/yaml_fields.hpp"
 
 namespace helix::vehicle {
 namespace {
@@ -55,15 +56,21 @@ std::string unit_list(Kind kind) {
 
 class Reader {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+  using Fields = config::YamlFields<VehicleFileError>;
+
+  explicit Reader(std::string origin) : fields_(std::move(origin)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw VehicleFileError(origin_ + ": " + path + ": " + what);
+    fields_.fail(path, what);
+  }
+
+  YAML::Node parse(const std::string& text) const {
+    return fields_.parse(text, "YAML syntax error");
   }
 
   // The child map `key` of `node`, which must hold exactly the keys `allowed`.
   YAML::Node section(const YAML::Node& node, const std::string& path, const std::string& key,
-                     const std::set<std::string>& allowed) const {
+                     config::Keys allowed) const {
     const std::string p = join(path, key);
     const YAML::Node child = node[key];
     if (!child) fail(p, "missing field");
@@ -72,14 +79,10 @@ class Reader {
     return child;
   }
 
-  void check_keys(const YAML::Node& node, const std::string& path,
-                  const std::set<std::string>& allowed) const {
-    for (const auto& kv : node) {
-      const std::string k = kv.first.as<std::string>();
-      if (allowed.count(k) == 0) fail(join(path, k), "unknown key");
-    }
-    for (const auto& k : allowed) {
-      if (!node[k]) fail(join(path, k), "missing field");
+  void check_keys(const YAML::Node& node, const std::string& path, config::Keys allowed) const {
+    fields_.reject_unknown_keys(node, path, allowed);
+    for (const std::string_view k : allowed) {
+      if (!node[std::string(k)]) fail(join(path, k), "missing field");
     }
   }
 
@@ -100,7 +103,7 @@ class Reader {
     const double f = factor(q, p, kind);
     std::vector<double> out;
     for (std::size_t i = 0; i < v.size(); ++i) {
-      out.push_back(to_double(v[i], p + ".value[" + std::to_string(i) + "]") * f);
+      out.push_back(to_double(v[i], Fields::at(p + ".value", i)) * f);
     }
     return out;
   }
@@ -132,8 +135,8 @@ class Reader {
     return v;
   }
 
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+  static std::string join(const std::string& path, std::string_view key) {
+    return Fields::join(path, key);
   }
 
   static std::string fmt(double v) {
@@ -164,16 +167,12 @@ class Reader {
   }
 
   double to_double(const YAML::Node& v, const std::string& p) const {
-    try {
-      const double d = v.as<double>();
-      if (!std::isfinite(d)) fail(p, "not a finite number");
-      return d;
-    } catch (const YAML::Exception&) {
-      fail(p, "not a number");
-    }
+    const double d = fields_.as<double>(v, p, "not a number");
+    if (!std::isfinite(d)) fail(p, "not a finite number");
+    return d;
   }
 
-  std::string origin_;
+  Fields fields_;
 };
 
 Table make_table(const Reader& rd, const std::string& path, const std::vector<double>& x,
@@ -374,12 +373,7 @@ void read_rest(const Reader& rd, const YAML::Node& root, VehicleParams& p) {
 
 VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& origin) {
   const Reader rd(origin);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& ex) {
-    throw VehicleFileError(origin + ": YAML syntax error: " + ex.what());
-  }
+  const YAML::Node root = rd.parse(text);
   if (!root.IsMap()) throw VehicleFileError(origin + ": expected a YAML map at the top level");
   rd.check_keys(root, "",
                 {"name", "description", "mass", "inertia", "main_rotor", "tail_rotor", "fuselage",
@@ -402,11 +396,8 @@ VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& ori
 }
 
 VehicleParams load_vehicle_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw VehicleFileError(path + ": cannot open vehicle file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_vehicle_yaml(buf.str(), path);
+  return parse_vehicle_yaml(
+      config::read_text_file<VehicleFileError>(path, "cannot open vehicle file"), path);
 }
 
 }  // namespace helix::vehicle

@@ -1,5 +1,6 @@
 # GoogleTest unit tests, one folder per libcore module (ctest label: unit).
 set_property(DIRECTORY PROPERTY LABELS unit)
+add_subdirectory(config)
 add_subdirectory(kinematics)
 add_subdirectory(vehicle)
 add_subdirectory(library)

@@ -1,0 +1,118 @@
+// The field mechanics the YAML loaders share (vehicle data, simulator configuration, library
+// definition, mission): errors that read "<file>: <field>: <problem>", field paths, unknown-key
+// rejection, conversions that fail with the field's name. What a field means, whether it is
+// required and how it is checked stays with each loader.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+namespace helix::config {
+
+// The keys a YAML map may hold.
+using Keys = std::initializer_list<std::string_view>;
+
+// How an unknown key is reported: "unknown key", or followed by " (expected one of: a, b)".
+enum class UnknownKey { kName, kNameAndAllowed };
+
+// The fields of one YAML file (`origin`: its path, or a label); every failure throws
+// Error("<origin>: <field>: <problem>").
+template <class Error>
+class YamlFields {
+ public:
+  explicit YamlFields(std::string origin) : origin_(std::move(origin)) {}
+
+  const std::string& origin() const { return origin_; }
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw Error(origin_ + ": " + field + ": " + problem);
+  }
+
+  // "path.key" ("key" at the top level) and "path[index]".
+  static std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+  static std::string at(const std::string& path, std::size_t index) {
+    return path + "[" + std::to_string(index) + "]";
+  }
+
+  // The document of `text`; Error("<origin>: <problem>: <yaml-cpp's message>") when it is not
+  // valid YAML.
+  YAML::Node parse(const std::string& text, const std::string& problem) const {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(origin_ + ": " + problem + ": " + e.what());
+    }
+  }
+
+  // Fails at "<path>.<key>" for the first key of the map `node` that is not in `allowed`.
+  void reject_unknown_keys(const YAML::Node& node, const std::string& path, Keys allowed,
+                           UnknownKey report = UnknownKey::kName) const {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (contains(allowed, key)) continue;
+      std::string problem = "unknown key";
+      if (report == UnknownKey::kNameAndAllowed) {
+        std::string list;
+        for (const std::string_view a : allowed)
+          list += (list.empty() ? "" : ", ") + std::string(a);
+        problem += " (expected one of: " + list + ")";
+      }
+      fail(join(path, key), problem);
+    }
+  }
+
+  // `node` as a T; fails at `field` with `problem` when it does not convert.
+  template <class T>
+  T as(const YAML::Node& node, const std::string& field, const std::string& problem) const {
+    try {
+      return node.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(field, problem);
+    }
+  }
+
+  // A finite number: "expected a number" (not a scalar), "expected a number, got '<text>'",
+  // "must be finite".
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(field, "expected a number");
+    const double value = as<double>(node, field, "expected a number, got '" + node.Scalar() + "'");
+    if (!std::isfinite(value)) fail(field, "must be finite");
+    return value;
+  }
+
+  // true or false: "expected true or false".
+  bool boolean(const YAML::Node& node, const std::string& field) const {
+    return as<bool>(node, field, "expected true or false");
+  }
+
+ private:
+  static bool contains(Keys keys, std::string_view key) {
+    for (const std::string_view k : keys) {
+      if (k == key) return true;
+    }
+    return false;
+  }
+
+  std::string origin_;
+};
+
+// The whole text of the file at `path`; Error("<path>: <problem>") when it cannot be opened.
+template <class Error>
+std::string read_text_file(const std::string& path, const std::string& problem) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": " + problem);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace helix::config

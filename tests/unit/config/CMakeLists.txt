@@ -1,0 +1,4 @@
+# Unit tests of libcore/config: the shared YAML field mechanics and their exact messages.
+add_executable(helix_test_config yaml_fields_test.cpp)
+target_link_libraries(helix_test_config PRIVATE helix_config GTest::gtest_main helix_warnings)
+gtest_discover_tests(helix_test_config TEST_PREFIX "config.")

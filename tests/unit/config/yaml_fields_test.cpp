@@ -1,0 +1,90 @@
+// The YAML field mechanics the loaders share (libcore/config/yaml_fields.hpp): every failure
+// reads "<file>: <field>: <problem>", written out here in full.
+#include "config/yaml_fields.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace helix::config {
+namespace {
+
+struct TestError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Fields = YamlFields<TestError>;
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const TestError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(YamlFields, FieldPaths) {
+  EXPECT_EQ(Fields::join("", "mass"), "mass");
+  EXPECT_EQ(Fields::join("main_rotor", "radius"), "main_rotor.radius");
+  EXPECT_EQ(Fields::at("trims", 3), "trims[3]");
+  EXPECT_EQ(Fields::at(Fields::at("waypoints", 1), 2), "waypoints[1][2]");
+}
+
+TEST(YamlFields, FailNamesTheFileAndTheField) {
+  const Fields f("a.yaml");
+  EXPECT_EQ(f.origin(), "a.yaml");
+  EXPECT_EQ(error_of([&] { f.fail("n_max", "must be > 1"); }), "a.yaml: n_max: must be > 1");
+}
+
+TEST(YamlFields, UnknownKeys) {
+  const Fields f("a.yaml");
+  const YAML::Node node = YAML::Load("{speed: 1, colour: red}");
+  EXPECT_EQ(error_of([&] {
+              f.reject_unknown_keys(node, "trims[0]", {"speed", "name"});
+            }),
+            "a.yaml: trims[0].colour: unknown key");
+  EXPECT_EQ(error_of([&] {
+              f.reject_unknown_keys(node, "", {"speed", "name"}, UnknownKey::kNameAndAllowed);
+            }),
+            "a.yaml: colour: unknown key (expected one of: speed, name)");
+  EXPECT_EQ(error_of([&] { f.reject_unknown_keys(node, "", {"speed", "colour"}); }), "no error");
+}
+
+TEST(YamlFields, Numbers) {
+  const Fields f("m.yaml");
+  EXPECT_EQ(f.number(YAML::Load("-2.5e3"), "x"), -2500.0);
+  EXPECT_EQ(error_of([&] { f.number(YAML::Load("fast"), "speed"); }),
+            "m.yaml: speed: expected a number, got 'fast'");
+  EXPECT_EQ(error_of([&] { f.number(YAML::Load("[1, 2]"), "speed"); }),
+            "m.yaml: speed: expected a number");
+  EXPECT_EQ(error_of([&] { f.number(YAML::Load(".nan"), "speed"); }),
+            "m.yaml: speed: must be finite");
+  EXPECT_EQ(error_of([&] { f.number(YAML::Load("-.inf"), "speed"); }),
+            "m.yaml: speed: must be finite");
+}
+
+TEST(YamlFields, ConversionsAndBooleans) {
+  const Fields f("s.yaml");
+  EXPECT_EQ(f.as<int>(YAML::Load("42"), "seed", "wrong type"), 42);
+  EXPECT_EQ(error_of([&] { f.as<int>(YAML::Load("abc"), "seed", "wrong type"); }),
+            "s.yaml: seed: wrong type");
+  EXPECT_TRUE(f.boolean(YAML::Load("true"), "hover_start"));
+  EXPECT_FALSE(f.boolean(YAML::Load("false"), "hover_start"));
+  EXPECT_EQ(error_of([&] { f.boolean(YAML::Load("maybe"), "hover_start"); }),
+            "s.yaml: hover_start: expected true or false");
+}
+
+TEST(YamlFields, ParseAndReadFile) {
+  const Fields f("bad.yaml");
+  EXPECT_EQ(f.parse("a: 1", "not valid YAML")["a"].as<int>(), 1);
+  const std::string syntax = error_of([&] { f.parse("{a: [1,", "not valid YAML"); });
+  EXPECT_EQ(syntax.rfind("bad.yaml: not valid YAML: ", 0), 0u) << syntax;
+  EXPECT_EQ(error_of([] { read_text_file<TestError>("/nonexistent/x.yaml", "cannot open"); }),
+            "/nonexistent/x.yaml: cannot open");
+}
+
+}  // namespace
+}  // namespace helix::config
