@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
+
+#include "library/validation.hpp"
 
 namespace helix::builder {
 
@@ -10,6 +14,23 @@ using Status = EditOutcome::Status;
 
 EditOutcome outcome(Status status, std::uint32_t id, std::string reason) {
   return EditOutcome{status, id, std::move(reason)};
+}
+
+// Appends `item` to `items` (the trims or maneuvers of `lib`) and bumps the revision when the
+// library stays sound (library::validate_library); otherwise leaves `lib` as it was.
+template <class Item>
+EditOutcome append_if_sound(library::MotionLibrary& lib, std::vector<Item>& items, Item item,
+                            const char* kind) {
+  items.push_back(std::move(item));
+  const std::vector<std::string> problems = library::validate_library(lib);
+  if (!problems.empty()) {
+    items.pop_back();
+    return outcome(Status::kFailed, library::kNoId,
+                   std::string("the solved ") + kind +
+                       " would make the library invalid: " + library::summarize_problems(problems));
+  }
+  ++lib.revision;
+  return outcome(Status::kDone, items.back().id, "");
 }
 }  // namespace
 
@@ -69,9 +90,7 @@ EditOutcome add_trim(library::MotionLibrary& lib, const primitives::TrimSolution
   library::Trim trim = solution.trim;
   trim.id = lib.next_trim_id();
   trim.name = name.empty() ? "trim_" + std::to_string(trim.id) : name;
-  lib.trims.push_back(trim);
-  ++lib.revision;
-  return outcome(Status::kDone, trim.id, "");
+  return append_if_sound(lib, lib.trims, std::move(trim), "trim");
 }
 
 EditOutcome add_maneuver(library::MotionLibrary& lib,
@@ -94,9 +113,7 @@ EditOutcome add_maneuver(library::MotionLibrary& lib,
   if (maneuver.name.empty()) {
     maneuver.name = lib.find_trim(m.from_trim)->name + "->" + lib.find_trim(m.to_trim)->name;
   }
-  lib.maneuvers.push_back(std::move(maneuver));
-  ++lib.revision;
-  return outcome(Status::kDone, lib.maneuvers.back().id, "");
+  return append_if_sound(lib, lib.maneuvers, std::move(maneuver), "maneuver");
 }
 
 EditOutcome remove_trim(library::MotionLibrary& lib, std::uint32_t id) {

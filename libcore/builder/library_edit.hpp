@@ -31,7 +31,9 @@ EditOutcome check_add_maneuver(const library::MotionLibrary& lib, std::uint32_t 
 EditOutcome check_add_trim(const library::MotionLibrary& lib, const std::string& name,
                            const vehicle::FlightCondition& condition);
 
-// Adds a solved trim (next id; name defaulted to "trim_<id>" when empty).
+// Adds a solved trim (next id; name defaulted to "trim_<id>" when empty). Both adds refuse
+// (kFailed, library unchanged) a primitive that would make the library fail
+// library::validate_library, so a library server never publishes or saves an unsound library.
 EditOutcome add_trim(library::MotionLibrary& lib, const primitives::TrimSolution& solution,
                      const std::string& name);
 // Adds a solved maneuver; refused unless it converged and passed verification.

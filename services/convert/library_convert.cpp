@@ -1,10 +1,11 @@
 #include "library_convert.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common_convert.hpp"
+#include "library/validation.hpp"
 
 namespace helix::convert {
 
@@ -13,12 +14,6 @@ namespace {
 // The overloads below would hide those of helix::convert (common_convert.hpp, the header).
 using convert::from_idl;
 using convert::to_idl;
-
-void require_finite(double value, const std::string& field) {
-  if (!std::isfinite(value)) {
-    throw std::invalid_argument("motion library sample: " + field + " is not finite");
-  }
-}
 
 helix::ManeuverVerification to_idl(const library::ManeuverVerification& v) {
   helix::ManeuverVerification out;
@@ -72,9 +67,6 @@ library::Trim from_idl(const helix::TrimPrimitive& t) {
   out.power_required = t.power_required();
   out.load_factor = t.load_factor();
   out.report = from_idl(t.solver());
-  const std::string where = "trim " + std::to_string(out.id);
-  require_finite(out.v_body.squaredNorm() + out.omega_body.squaredNorm(), where + " velocity");
-  require_finite(out.attitude.phi + out.attitude.theta + out.attitude.psi, where + " attitude");
   return out;
 }
 
@@ -141,11 +133,6 @@ library::Maneuver from_idl(const helix::ManeuverPrimitive& m) {
   for (const auto& s : m.samples()) {
     out.samples.push_back(from_idl(s));
   }
-  const std::string where = "maneuver " + std::to_string(out.id);
-  require_finite(out.duration, where + " duration");
-  require_finite(out.delta_r_local.squaredNorm(), where + " delta_r_local");
-  require_finite(out.delta_rotation.squaredNorm(), where + " delta_rotation");
-  require_finite(out.delta_chi, where + " delta_chi");
   return out;
 }
 
@@ -229,13 +216,12 @@ library::MotionLibrary from_idl(const helix::MotionLibrary& msg) {
     out.trims.push_back(from_idl(t));
   }
   for (const auto& m : msg.maneuvers()) {
-    auto maneuver = from_idl(m);
-    if (out.find_trim(maneuver.from_trim) == nullptr ||
-        out.find_trim(maneuver.to_trim) == nullptr) {
-      throw std::invalid_argument("motion library sample: maneuver " + std::to_string(maneuver.id) +
-                                  " refers to a trim that is not in the library");
-    }
-    out.maneuvers.push_back(std::move(maneuver));
+    out.maneuvers.push_back(from_idl(m));
+  }
+  const std::vector<std::string> problems = library::validate_library(out);
+  if (!problems.empty()) {
+    throw std::invalid_argument("motion library sample: invalid library: " +
+                                library::summarize_problems(problems));
   }
   return out;
 }

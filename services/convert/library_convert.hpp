@@ -10,8 +10,9 @@ namespace helix::convert {
 
 helix::MotionLibrary to_idl(const library::MotionLibrary& lib);
 
-// Throws std::invalid_argument naming the field when the sample is unusable
-// (schema version mismatch, NaN, dangling ids): a bad sample never becomes a library.
+// Throws std::invalid_argument naming the problem when the sample is unusable: another schema
+// version, or a library that library::validate_library finds unsound (NaN, dangling or
+// duplicate ids, a ΔR that is not a rotation, ...): a bad sample never becomes a library.
 library::MotionLibrary from_idl(const helix::MotionLibrary& msg);
 
 helix::FlightCondition to_idl(const vehicle::FlightCondition& c);

@@ -1,14 +1,17 @@
 // Library definitions and build tasks: parsing errors name the field, the rules give the
-// paper's maneuver set (counted independently), the fastest-turn search brackets the limit.
+// paper's maneuver set (counted independently), the fastest-turn search brackets the limit,
+// edits refuse a primitive that would make the library unsound.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "builder/library_build.hpp"
 #include "builder/library_definition.hpp"
+#include "builder/library_edit.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace hb = helix::builder;
@@ -171,6 +174,51 @@ TEST(FastestTurn, BracketsTheLoadFactorLimit) {
   helix::primitives::TrimSolverOptions options;
   options.limits.n_max = 1.3;
   EXPECT_FALSE(helix::primitives::solve_trim(params, faster, options).ok());
+}
+
+// The library server's edits validate what they add: a solved primitive that would make the
+// library unsound (here a NaN power, a ΔR that is not a rotation) is refused with the
+// validation's reason, and the library is left exactly as it was.
+TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
+  using Status = hb::EditOutcome::Status;
+  helix::library::MotionLibrary lib;
+  lib.library_id = "edit";
+  helix::primitives::TrimSolution level;
+  level.status = helix::primitives::TrimStatus::kFeasible;
+  level.trim.condition.speed = 20.0;
+  level.trim.v_body = helix::library::Vec3d(20.0, 0.0, 0.0);
+  ASSERT_EQ(hb::add_trim(lib, level, "level_20").status, Status::kDone);
+  const helix::library::MotionLibrary before = lib;
+
+  helix::primitives::TrimSolution nan_power = level;
+  nan_power.trim.power_required = std::numeric_limits<double>::quiet_NaN();
+  const hb::EditOutcome trim = hb::add_trim(lib, nan_power, "broken");
+  EXPECT_EQ(trim.status, Status::kFailed);
+  EXPECT_NE(trim.reason.find("the solved trim would make the library invalid: trims[1] (id 2 "
+                             "\"broken\"): power_required is nan"),
+            std::string::npos)
+      << trim.reason;
+  EXPECT_EQ(lib, before);
+
+  helix::primitives::ManeuverSolution hold;
+  hold.ok = true;
+  hold.maneuver.from_trim = 1;
+  hold.maneuver.to_trim = 1;
+  hold.maneuver.duration = 1.0;
+  hold.maneuver.verification.passed = true;
+  hold.maneuver.delta_rotation = 2.0 * helix::library::Mat3d::Identity();
+  const hb::EditOutcome maneuver = hb::add_maneuver(lib, hold);
+  EXPECT_EQ(maneuver.status, Status::kFailed);
+  EXPECT_NE(maneuver.reason.find("maneuvers[0] (id 1 \"level_20->level_20\"): delta_rotation is "
+                                 "not a rotation"),
+            std::string::npos)
+      << maneuver.reason;
+  EXPECT_EQ(lib, before);
+
+  hold.maneuver.delta_rotation = helix::library::Mat3d::Identity();
+  EXPECT_EQ(hb::add_maneuver(lib, hold).status, Status::kDone);
+  EXPECT_EQ(lib.revision, before.revision + 1);
+  EXPECT_EQ(lib.maneuvers.size(), 1u);
 }
 
 }  // namespace
