@@ -92,7 +92,7 @@ std::vector<ManeuverSpec> maneuver_specs(const LibraryDefinition& def,
           case ManeuverRule::kClimbTurnToLevelTurn:
             if (a.condition.turn_rate != 0.0 && a.condition.climb_rate != 0.0 &&
                 b.condition.climb_rate == 0.0 && same_speed(a, b) &&
-                a.turn_rate * b.turn_rate > 0.0) {
+                a.turn_rate() * b.turn_rate() > 0.0) {
               add(a, b);
             }
             break;
@@ -120,20 +120,20 @@ primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& p
   options.n_max = def.n_max;
   // Between two turning trims the track keeps turning through the maneuver, so Δχ = 0 would
   // force a turn reversal: Δχ is left free there and the smoother accounts for it (38), (56).
-  const bool both_turning = from.turn_rate != 0.0 && to.turn_rate != 0.0;
+  const bool both_turning = from.turn_rate() != 0.0 && to.turn_rate() != 0.0;
   options.zero_track_change = def.zero_track_change && !both_turning;
   // Between two level trims the maneuver keeps the altitude: the smoother closes turns and speed
   // changes in the horizontal plane (39)-(42), so a climbing turn entry would miss the way-point.
   // Between two straight trims it ends on its start line: a straight segment (a speed change,
   // primitive 2's climb entry and exit) cannot absorb a lateral offset.
   options.zero_lateral_change =
-      def.zero_lateral_change && from.turn_rate == 0.0 && to.turn_rate == 0.0;
+      def.zero_lateral_change && from.turn_rate() == 0.0 && to.turn_rate() == 0.0;
   options.zero_altitude_change = def.zero_altitude_change && from.condition.climb_rate == 0.0 &&
                                  to.condition.climb_rate == 0.0;
   auto solution = primitives::solve_maneuver(params, from, to, options);
   // Δχ = 0 out of a turn asks for a turn reversal within the maneuver; where that does not
   // solve, Δχ is left free (the smoother's (36), (38) and (58) carry any Δχ_ij).
-  if (!solution.ok && options.zero_track_change && from.turn_rate != 0.0) {
+  if (!solution.ok && options.zero_track_change && from.turn_rate() != 0.0) {
     primitives::ManeuverOptions free_track = options;
     free_track.zero_track_change = false;
     auto retry = primitives::solve_maneuver(params, from, to, free_track);

@@ -1,10 +1,13 @@
 // The motion-library file image (docs/library-format.md) of the trims (24) and maneuvers (26-30)
 // of section II-D: little-endian byte by byte, CRC-32 checked, every count bounded. Each record's
-// fields are listed once (the templates below), for the Writer and the Reader alike.
+// fields are listed once (the templates below), for the Writer and the Reader alike. Writes
+// version 2; reads versions 1 and 2 (version 1 repeats each trim's turn rate).
 #include "library/library_codec.hpp"
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -28,10 +31,12 @@ constexpr std::size_t kReportSize = 1 + 3 * 4 + 4 * kF64;
 constexpr std::size_t kVerificationSize = 1 + 5 * kF64;
 constexpr std::size_t kSampleSize = kF64 + 3 * kVec3Size + kEulerSize + kControlsSize + kF64;
 constexpr std::size_t kTrimMinSize =
-    4 + 4 + kConditionSize + 2 * kVec3Size + kEulerSize + kControlsSize + 3 * kF64 + kReportSize;
+    4 + 4 + kConditionSize + 2 * kVec3Size + kEulerSize + kControlsSize + 2 * kF64 + kReportSize;
+constexpr std::size_t kVersion1TrimMinSize = kTrimMinSize + kF64;  // + the turn-rate copy
 constexpr std::size_t kManeuverMinSize =
     4 + 4 + 4 + 4 + kF64 + kVec3Size + 9 * kF64 + 3 * kF64 + kReportSize + kVerificationSize + 4;
-static_assert(kSampleSize == 144 && kTrimMinSize == 221 && kManeuverMinSize == 234);
+static_assert(kSampleSize == 144 && kTrimMinSize == 213 && kVersion1TrimMinSize == 221 &&
+              kManeuverMinSize == 234);
 
 // Header offsets.
 constexpr std::size_t kVersionOffset = 8;
@@ -49,6 +54,13 @@ constexpr std::array<std::uint32_t, 256> make_crc_table() {
   return table;
 }
 constexpr std::array<std::uint32_t, 256> kCrcTable = make_crc_table();
+
+// Shortest text that reads back to the same double ("0.1", "nan", "-inf").
+std::string shortest(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
 
 std::string hex32(std::uint32_t x) {
   char buffer[16];
@@ -160,7 +172,7 @@ void trim(Io& io, T& t) {
   io.str(t.name, "trim name length");
   condition(io, t.condition);
   state(io, t, kTrimState);
-  io.f64(t.turn_rate, "trim turn_rate");
+  io.turn_rate_copy();  // version 1 only: condition.turn_rate again
   io.f64(t.power_required, "trim power_required");
   io.f64(t.load_factor, "trim load_factor");
   report(io, t.report);
@@ -197,7 +209,7 @@ void payload(Io& io, L& library) {
   io.str(library.library_id, "library_id length");
   io.str(library.vehicle_name, "vehicle_name length");
   io.u64(library.revision, "revision");
-  io.sequence(library.trims, "trim count", kTrimMinSize, [&](auto& t) { trim(io, t); });
+  io.sequence(library.trims, "trim count", io.trim_min_size(), [&](auto& t) { trim(io, t); });
   io.sequence(library.maneuvers, "maneuver count", kManeuverMinSize,
               [&](auto& m) { maneuver(io, m); });
 }
@@ -220,6 +232,9 @@ class Writer {
   void i32(int x, const char*) { u32(static_cast<std::uint32_t>(x)); }
   void boolean(bool x, const char*) { bytes.push_back(x ? 1 : 0); }
   void f64(double x, const char*) { u64(std::bit_cast<std::uint64_t>(x)); }
+  // The current version keeps a trim's turn rate once, in its condition.
+  void turn_rate_copy() {}
+  std::size_t trim_min_size() const { return kTrimMinSize; }
   void str(const std::string& s, const char* what) {
     count(s.size(), what);
     bytes.insert(bytes.end(), s.begin(), s.end());
@@ -257,8 +272,12 @@ std::size_t encoded_size(const MotionLibrary& library) {
 
 class Reader {
  public:
-  Reader(std::span<const std::uint8_t> payload, const std::string& origin)
-      : payload_(payload), origin_(origin) {}
+  Reader(std::span<const std::uint8_t> payload, std::uint32_t version, const std::string& origin)
+      : payload_(payload), version_(version), origin_(origin) {}
+
+  // Version 1 only: the second copy of each trim's turn rate, in trim order (decode checks that
+  // it equals condition.turn_rate).
+  std::vector<double> turn_rate_copies;
 
   std::size_t remaining() const { return payload_.size() - pos_; }
   std::size_t file_offset() const { return kLibraryHeaderSize + pos_; }
@@ -293,6 +312,13 @@ class Reader {
     }
     x = byte == 1;
   }
+  void turn_rate_copy() {
+    if (version_ != 1) return;
+    double copy = 0.0;
+    f64(copy, "trim turn_rate");
+    turn_rate_copies.push_back(copy);
+  }
+  std::size_t trim_min_size() const { return version_ == 1 ? kVersion1TrimMinSize : kTrimMinSize; }
   void str(std::string& s, const char* what) {
     const std::size_t n = count(what, 1);
     s.assign(reinterpret_cast<const char*>(payload_.data() + pos_), n);
@@ -330,8 +356,24 @@ class Reader {
 
   std::span<const std::uint8_t> payload_;
   std::size_t pos_ = 0;
+  std::uint32_t version_;
   const std::string& origin_;
 };
+
+// A version-1 file stores each trim's turn rate twice; the copies must agree (== on doubles; two
+// NaNs are left to validate_library, which rejects them).
+void check_turn_rate_copies(const MotionLibrary& library, const std::vector<double>& copies,
+                            const std::string& origin) {
+  for (std::size_t i = 0; i < copies.size(); ++i) {
+    const Trim& t = library.trims[i];
+    const double rate = t.condition.turn_rate;
+    if (copies[i] != rate && !(std::isnan(copies[i]) && std::isnan(rate))) {
+      fail(origin, record_label("trims", i, t.id, t.name) + ": the version-1 copy of the turn " +
+                       "rate, " + shortest(copies[i]) + ", differs from condition.turn_rate " +
+                       shortest(rate));
+    }
+  }
+}
 
 MotionLibrary decode(std::span<const std::uint8_t> bytes, const std::string& origin) {
   check_library_header(bytes.first(std::min(bytes.size(), kLibraryHeaderSize)), bytes.size(),
@@ -347,13 +389,14 @@ MotionLibrary decode(std::span<const std::uint8_t> bytes, const std::string& ori
     fail(origin, "unsupported flags " + hex32(flags) + " (this build knows none)");
   }
 
-  Reader r(bytes.subspan(kLibraryHeaderSize), origin);
+  Reader r(bytes.subspan(kLibraryHeaderSize), get_u32(bytes, kVersionOffset), origin);
   MotionLibrary library;
   payload(r, library);
   if (r.remaining() != 0) {
     fail(origin, std::to_string(r.remaining()) + " unexpected bytes after the library at byte " +
                      std::to_string(r.file_offset()));
   }
+  check_turn_rate_copies(library, r.turn_rate_copies, origin);
   const std::vector<std::string> problems = validate_library(library);
   if (!problems.empty()) fail(origin, "invalid library: " + summarize_problems(problems));
   return library;
@@ -378,9 +421,10 @@ void check_library_header(std::span<const std::uint8_t> header, std::uint64_t im
                      std::to_string(kLibraryHeaderSize) + " bytes)");
   }
   const std::uint32_t version = get_u32(header, kVersionOffset);
-  if (version != kLibraryFormatVersion) {
+  if (version < kLibraryOldestFormatVersion || version > kLibraryFormatVersion) {
     fail(origin, "unsupported format version " + std::to_string(version) +
-                     " (this build reads version " + std::to_string(kLibraryFormatVersion) + ")");
+                     " (this build reads versions " + std::to_string(kLibraryOldestFormatVersion) +
+                     " to " + std::to_string(kLibraryFormatVersion) + ")");
   }
   if (image_size < kLibraryHeaderSize) {
     fail(origin, "truncated at byte " + std::to_string(image_size) + " (the header is " +

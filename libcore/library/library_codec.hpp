@@ -23,8 +23,9 @@ struct LibraryFileError : std::runtime_error {
 
 inline constexpr std::array<std::uint8_t, 8> kLibraryMagic = {'H', 'E', 'L', 'I',
                                                               'X', 'L', 'I', 'B'};
-inline constexpr std::uint32_t kLibraryFormatVersion = 1;  // the version this build reads/writes
-inline constexpr std::size_t kLibraryHeaderSize = 28;      // magic, version, flags, size, CRC
+inline constexpr std::uint32_t kLibraryFormatVersion = 2;        // the version this build writes
+inline constexpr std::uint32_t kLibraryOldestFormatVersion = 1;  // the oldest version it reads
+inline constexpr std::size_t kLibraryHeaderSize = 28;            // magic, version, flags, size, CRC
 
 // The file image of a valid library (validate_library); LibraryFileError ("<memory>: ...")
 // when it is not valid.
@@ -32,8 +33,9 @@ std::vector<std::uint8_t> encode_library(const MotionLibrary& library);
 // Same, `origin` prefixing the error messages.
 std::vector<std::uint8_t> encode_library(const MotionLibrary& library, const std::string& origin);
 
-// The library of a file image: the header, checksum, every count and every value are checked
-// (counts against the bytes left, before allocating), then validate_library.
+// The library of a file image of any version this build reads: the header, checksum, every
+// count and every value are checked (counts against the bytes left, before allocating), then
+// validate_library.
 MotionLibrary decode_library(std::span<const std::uint8_t> bytes);
 // Same, `origin` prefixing the error messages.
 MotionLibrary decode_library(std::span<const std::uint8_t> bytes, const std::string& origin);

@@ -38,8 +38,7 @@ std::uint32_t next_id(const std::vector<Item>& items, const char* kind) {
 bool Trim::operator==(const Trim& o) const {
   return id == o.id && name == o.name && same(condition, o.condition) && v_body == o.v_body &&
          omega_body == o.omega_body && same(attitude, o.attitude) && same(controls, o.controls) &&
-         turn_rate == o.turn_rate && power_required == o.power_required &&
-         load_factor == o.load_factor && report == o.report;
+         power_required == o.power_required && load_factor == o.load_factor && report == o.report;
 }
 
 bool ManeuverSample::operator==(const ManeuverSample& o) const {

@@ -39,22 +39,24 @@ struct SolverReport {
 // A trim T_i (section II-B): v_body, omega_body, u constant; computed flying North.
 struct Trim {
   std::uint32_t id = kNoId;
-  std::string name;                                // e.g. "level_30", "turn_right_30"
-  vehicle::FlightCondition condition;              // what was asked (speed, climb, turn, ...)
+  std::string name;  // e.g. "level_30", "turn_right_30"
+  // The flight condition the trim was solved for (speed, climb rate, turn rate omega_T,
+  // altitude, sideslip); the solver meets it, so condition.turn_rate is the trim's omega_T.
+  vehicle::FlightCondition condition;
   Vec3d v_body = Vec3d::Zero();                    // m/s, body frame (24c)
   Vec3d omega_body = Vec3d::Zero();                // rad/s, body frame = alpha^T omega_T e3 (24d)
   kinematics::Euler321<double> attitude{0, 0, 0};  // rad, alpha_T (psi = 0: flying North)
   vehicle::Controls<double> controls;              // rad, u_T
-  double turn_rate = 0.0;                          // rad/s, omega_T about e3, positive right
   double power_required = 0.0;                     // W
   double load_factor = 1.0;                        // |s_aero| / (m g)
   SolverReport report;
 
+  double turn_rate() const { return condition.turn_rate; }  // rad/s, omega_T, positive right
   double speed() const { return v_body.norm(); }
   Mat3d alpha() const { return kinematics::dcm_from_euler321(attitude); }
   Vec3d v_ned() const { return alpha() * v_body; }    // at psi = 0
   double climb_rate() const { return -v_ned().z(); }  // m/s, positive up
-  bool is_straight() const { return turn_rate == 0.0; }
+  bool is_straight() const { return turn_rate() == 0.0; }
   bool is_level() const { return condition.climb_rate == 0.0; }
   bool operator==(const Trim& o) const;
 };

@@ -151,7 +151,6 @@ void validate_trim(Validator& check, const Where& where, const Trim& trim) {
   check.finite(where, "condition.altitude", trim.condition.altitude);
   check.finite(where, "condition.sideslip", trim.condition.sideslip);
   check.state(where, trim);
-  check.finite(where, "turn_rate", trim.turn_rate);
   check.finite(where, "power_required", trim.power_required);
   check.non_negative(where, "load_factor", trim.load_factor);
   check.report(where, trim.report);

@@ -230,7 +230,6 @@ TrimSolution finish(const vehicle::VehicleParams& params, const TrimRequest& req
   t.omega_body = p.x.omega_body;
   t.attitude = kinematics::Euler321<double>{p.x.psi, p.x.theta, p.x.phi};
   t.controls = p.u;
-  t.turn_rate = request.condition.turn_rate;
   t.power_required = s.outputs.power_required;
   t.load_factor = s.outputs.load_factor;
   t.report.iterations = iterations;

@@ -112,7 +112,7 @@ library::ManeuverVerification verify_maneuver(const vehicle::VehicleParams& para
   v.attitude_error = std::max(std::abs(phi - to.attitude.phi), std::abs(theta - to.attitude.theta));
   // (26m): omega(Delta t) = alpha(Delta t)^T omega_Tj e3.
   v.body_rate_error =
-      (wb - alpha.transpose() * kinematics::Vec3<double>(0, 0, to.turn_rate)).norm();
+      (wb - alpha.transpose() * kinematics::Vec3<double>(0, 0, to.turn_rate())).norm();
   const kinematics::Vec3<double> v_ned = alpha * vb;
   const kinematics::Vec3<double> v_to = to.v_ned();
   const bool has_track =

@@ -75,15 +75,15 @@ bool Smoother::select_and_build_instant(const Mission& mission) {
     if (!last && !work_corners_[r + 1].straight) {
       const double delta_chi = work_corners_[r + 1].delta_chi;
       turn = fastest(index_, index_.level_turns(s.level), delta_chi,
-                     [](const library::Trim& t) { return t.turn_rate; });
+                     [](const library::Trim& t) { return t.turn_rate(); });
       if (turn < 0) {
         return fail(PlanError::kMissingManeuver, int(r + 1),
                     "way-point %zu: no level turn trim at %g m/s", r + 1, out.speed);
       }
       const library::Trim& tj = index_.trim(turn);
-      const double radius = std::hypot(tj.v_ned().x(), tj.v_ned().y()) / std::abs(tj.turn_rate);
+      const double radius = std::hypot(tj.v_ned().x(), tj.v_ned().y()) / std::abs(tj.turn_rate());
       xi_next = radius * std::tan(0.5 * std::abs(delta_chi));
-      turn_time = std::abs(delta_chi / tj.turn_rate);
+      turn_time = std::abs(delta_chi / tj.turn_rate());
     }
     const double room = s.length - eta_prev - climb_length - xi_next;
     if (room < -1e-9) {

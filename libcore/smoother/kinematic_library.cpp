@@ -138,7 +138,6 @@ Trim make_trim(std::uint32_t id, std::string name, const Flight& f) {
   const double phi = bank_angle(f);
   trim.v_body = Vec3d(f.speed, 0.0, 0.0);
   trim.attitude = {0.0, theta, phi};
-  trim.turn_rate = f.turn_rate;
   trim.omega_body = f.turn_rate * trim.alpha().row(2).transpose();
   const double centripetal = horizontal_speed(f) * f.turn_rate / kGravity;
   trim.load_factor = std::sqrt(1.0 + centripetal * centripetal);

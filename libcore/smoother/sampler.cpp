@@ -28,7 +28,7 @@ vehicle::Controls<double> lerp_controls(const vehicle::Controls<double>& a,
 GoalSample trim_state(const PlannedPrimitive& p, double tau) {
   const library::Trim& trim = *p.trim;
   GoalSample s;
-  const double turned = trim.turn_rate * tau;
+  const double turned = trim.turn_rate() * tau;
   const library::Mat3d r_chi = rotation_about_down(p.chi_entry + turned);
   s.r_ned = p.r_ned_entry + rotation_about_down(p.chi_entry) *
                                 kinematics::rotation_integral_about_down(turned) * trim.v_ned() *
@@ -93,10 +93,10 @@ GoalSample cosine_state(const PlannedPrimitive& a, const PlannedPrimitive& b, do
   const double tau = std::clamp(t - t0, 0.0, support);
   const double zeta = tau / support;
   const double w = 0.5 * (1.0 - std::cos(kinematics::kPi * zeta));
-  const double chi0 = a.chi_entry + ta.turn_rate * (t0 - a.start_time);
+  const double chi0 = a.chi_entry + ta.turn_rate() * (t0 - a.start_time);
   const double chi =
-      chi0 + ta.turn_rate * tau +
-      (tb.turn_rate - ta.turn_rate) *
+      chi0 + ta.turn_rate() * tau +
+      (tb.turn_rate() - ta.turn_rate()) *
           (0.5 * tau - support / (2.0 * kinematics::kPi) * std::sin(kinematics::kPi * zeta));
   GoalSample s;
   s.v_ned = rotation_about_down(chi) * lerp(ta.v_ned(), tb.v_ned(), w);

@@ -490,7 +490,7 @@ bool Smoother::push_trim(const library::Trim& trim, double duration, Role role, 
   p.chi_entry = pose_chi_;
   p.waypoint = waypoint;
   // (20c) rotated into place: r(t) = r_0 + R(chi e3) S(omega_T e3 t) alpha_T v_T t.
-  const double turned = trim.turn_rate * duration;
+  const double turned = trim.turn_rate() * duration;
   pose_r_ += kinematics::rotation_about_down(pose_chi_) *
              kinematics::rotation_integral_about_down(turned) * trim.v_ned() * duration;
   pose_chi_ += turned;

@@ -18,8 +18,8 @@ bool evaluate_spiral(const Corner& corner, double delta_chi, double delta_z_down
                      const library::Maneuver& m_kl, SpiralCandidate* out) {
   const Vec3d v_j = trim_j.v_ned();
   const double v_z = v_j.z();
-  const double omega_j = trim_j.turn_rate;
-  const double omega_k = trim_k.turn_rate;
+  const double omega_j = trim_j.turn_rate();
+  const double omega_k = trim_k.turn_rate();
   if (v_z == 0.0 || omega_j == 0.0 || omega_k == 0.0) return false;
   if ((v_z > 0.0) != (delta_z_down > 0.0)) return false;
   const double remaining_z =

@@ -32,7 +32,7 @@ void solve_xi_eta(const Corner& c, const Vec3d& delta_r_ned, double* xi, double*
 bool evaluate_turn(const Corner& corner, double delta_chi, const library::Trim& trim_j,
                    int trim_j_index, const library::Maneuver& m_ij, const library::Maneuver& m_jk,
                    TurnCandidate* out) {
-  const double omega = trim_j.turn_rate;
+  const double omega = trim_j.turn_rate();
   if (omega == 0.0 || (omega > 0.0) != (delta_chi > 0.0)) return false;
   TurnCandidate c;
   c.trim_j = trim_j_index;

@@ -98,7 +98,7 @@ nlohmann::json info_json(const library::MotionLibrary& lib) {
                             {"name", t.name},
                             {"speed", t.speed()},
                             {"climb_rate", t.climb_rate()},
-                            {"turn_rate", t.turn_rate},
+                            {"turn_rate", t.turn_rate()},
                             {"v_body", vec(t.v_body)},
                             {"omega_body", vec(t.omega_body)},
                             {"attitude", {{"phi", t.attitude.phi}, {"theta", t.attitude.theta}}},
@@ -152,7 +152,7 @@ void run_info(const std::string& path, bool json) {
   for (const auto& t : lib.trims) {
     std::printf(
         "%4u %-24s %7.2f %7.2f %8.3f %7.2f %7.2f %8.3f %8.3f %8.3f %8.3f %7.0f %5.3f %8.1e\n", t.id,
-        t.name.c_str(), t.speed(), t.climb_rate(), t.turn_rate * kDeg, t.attitude.phi * kDeg,
+        t.name.c_str(), t.speed(), t.climb_rate(), t.turn_rate() * kDeg, t.attitude.phi * kDeg,
         t.attitude.theta * kDeg, t.controls.a1 * kDeg, t.controls.b1 * kDeg,
         t.controls.theta0_mr * kDeg, t.controls.theta0_tr * kDeg, t.power_required / 1000.0,
         t.load_factor, t.report.residual);

@@ -47,7 +47,6 @@ helix::TrimPrimitive to_idl(const library::Trim& t) {
   out.v_ned(to_idl(t.v_ned()));
   out.attitude(to_idl(t.attitude));
   out.controls(to_idl(t.controls));
-  out.turn_rate(t.turn_rate);
   out.power_required(t.power_required);
   out.load_factor(t.load_factor);
   out.solver(to_idl(t.report));
@@ -63,7 +62,6 @@ library::Trim from_idl(const helix::TrimPrimitive& t) {
   out.omega_body = from_idl(t.omega_body());
   out.attitude = from_idl(t.attitude());
   out.controls = from_idl(t.controls());
-  out.turn_rate = t.turn_rate();
   out.power_required = t.power_required();
   out.load_factor = t.load_factor();
   out.report = from_idl(t.solver());

@@ -45,7 +45,6 @@ std::vector<helix::library::Trim> trims_of(const hb::LibraryDefinition& def,
                         : spec.fastest_turn == hb::FastestTurn::kLeft ? -0.2
                                                                       : spec.condition.turn_rate;
     t.condition.turn_rate = rate;
-    t.turn_rate = rate;
     trims.push_back(t);
   }
   return trims;
@@ -161,8 +160,10 @@ TEST(FastestTurn, BracketsTheLoadFactorLimit) {
   const auto params = helix::vehicle::load_vehicle_file(def.vehicle_file);
   const auto fastest = hb::solve_trim_spec(params, def, 0);
   ASSERT_TRUE(fastest.ok()) << fastest.reason;
-  const double rate = fastest.trim.turn_rate;
+  const double rate = fastest.trim.turn_rate();
   EXPECT_GT(rate, 0.0);
+  // The trim's turn rate (its condition's) is the one it flies: (alpha omega_body).e3 (24d).
+  EXPECT_NEAR((fastest.trim.alpha() * fastest.trim.omega_body).z(), rate, 1e-9);
   EXPECT_LE(fastest.outputs.load_factor, 1.3 + 1e-9);
   // A coordinated turn at load factor n has bank acos(1/n): omega = g tan(bank) / V.
   const double kinematic = helix::vehicle::kStandardGravity * std::tan(std::acos(1.0 / 1.3)) / 20.0;

@@ -72,7 +72,6 @@ inline MotionLibrary awkward_library() {
   a.omega_body = Vec3d(kDenormMin, -kDenormMin, kPointThree);
   a.attitude = {kNegZero, 0.1, -3.141592653589793};
   a.controls = {1e-310, -1e-310, 0.3, kNegZero};
-  a.turn_rate = kNegZero;
   a.power_required = -kHuge;
   a.load_factor = kDenormMin;
   a.report = {true,       std::numeric_limits<int>::max(), 0, 0, kDenormMin, kNegZero, kHuge,
@@ -86,7 +85,6 @@ inline MotionLibrary awkward_library() {
   b.omega_body = Vec3d(-0.02, 0.05, 0.19);
   b.attitude = {0.0, 0.07, 0.31};
   b.controls = {0.01, 0.04, 0.25, 0.12};
-  b.turn_rate = 0.2;
   b.power_required = 1.2e6;
   b.load_factor = 1.05;
   b.report = {false, 17, 0, 0, 3e-9, 1e-12, 0.0, 0.004};
@@ -99,7 +97,6 @@ inline MotionLibrary awkward_library() {
   c.omega_body = Vec3d(0.01, -0.04, -0.14);
   c.attitude = {0.0, -0.02, -0.2};
   c.controls = {-0.005, 0.03, 0.21, 0.09};
-  c.turn_rate = -0.15;
   c.power_required = 8.5e5;
   c.load_factor = 1.02;
   c.report = {true, 9, 0, 0, 1e-11, 0.0, 0.0, 0.002};
@@ -193,7 +190,6 @@ inline std::vector<std::pair<std::string, std::function<void(MotionLibrary&)>>> 
       {"trim.controls.b1", [](L l) { l.trims[2].controls.b1 = 0.031; }},
       {"trim.controls.theta0_mr", [](L l) { l.trims[2].controls.theta0_mr = 0.22; }},
       {"trim.controls.theta0_tr", [](L l) { l.trims[2].controls.theta0_tr = 0.08; }},
-      {"trim.turn_rate", [](L l) { l.trims[2].turn_rate = 0.15; }},
       {"trim.power_required", [](L l) { l.trims[2].power_required = 8.6e5; }},
       {"trim.load_factor", [](L l) { l.trims[2].load_factor = 1.03; }},
       {"trim.report.converged", [](L l) { l.trims[2].report.converged = false; }},

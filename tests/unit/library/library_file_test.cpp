@@ -1,6 +1,6 @@
 // The library file of docs/library-format.md: exact round trips, the byte layout against the
-// document, the CRC-32 check value, and clear errors (never a crash, never a huge allocation)
-// for truncated, corrupt, foreign, future-version and invalid files.
+// document, the CRC-32 check value, version-1 files still read, and clear errors (never a crash,
+// never a huge allocation) for truncated, corrupt, foreign, future-version and invalid files.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -167,10 +167,10 @@ TEST(Layout, EmptyLibraryByteByByte) {
   // 28..54.
   const Bytes expected = {
       0x48, 0x45, 0x4C, 0x49, 0x58, 0x4C, 0x49, 0x42,  // "HELIXLIB"
-      0x01, 0x00, 0x00, 0x00,                          // version 1
+      0x02, 0x00, 0x00, 0x00,                          // version 2
       0x00, 0x00, 0x00, 0x00,                          // flags
       0x1B, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // payload size 27
-      0x03, 0x49, 0x03, 0xA7,                          // CRC-32 0xA7034903
+      0x0E, 0x52, 0x37, 0x6E,                          // CRC-32 0x6E37520E
       0x02, 0x00, 0x00, 0x00, 'a',  'b',               // library_id
       0x01, 0x00, 0x00, 0x00, 'c',                     // vehicle_name
       0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x01,  // revision
@@ -190,7 +190,7 @@ TEST(Layout, OneTrimByteByByte) {
   t.condition.climb_rate = -2.0;  // C000000000000000
   lib.trims = {t};
   const Bytes file = encode_library(lib);
-  ASSERT_EQ(file.size(), 28u + 4 + 4 + 8 + 4 + (221 + 1) + 4);
+  ASSERT_EQ(file.size(), 28u + 4 + 4 + 8 + 4 + (213 + 1) + 4);
   const Bytes trim_start = {0x01, 0x00, 0x00, 0x00,                           // 1 trim
                             0x0D, 0x0C, 0x0B, 0x0A,                           // id
                             0x01, 0x00, 0x00, 0x00, 'h',                      // name
@@ -357,10 +357,10 @@ TEST(Errors, WrongMagic) {
 
 TEST(Errors, FutureVersion) {
   Bytes file = encode_library(fixtures::small_library());
-  put_u32(file, 8, 2);
+  put_u32(file, 8, 3);
   SpecWriter::reseal(file);
   EXPECT_CONTAINS(decode_error(file),
-                  "x.helixlib: unsupported format version 2 (this build reads version 1)");
+                  "x.helixlib: unsupported format version 3 (this build reads versions 1 to 2)");
   put_u32(file, 8, 0);
   SpecWriter::reseal(file);
   EXPECT_CONTAINS(decode_error(file), "unsupported format version 0");
@@ -462,6 +462,54 @@ TEST(Errors, InvalidValues) {
   EXPECT_CONTAINS(infinite, "samples[1]: t is inf");
   const std::string name = with([&](Bytes& b) { b[spec.offsets.at("trims[0].name") + 4] = 0xFF; });
   EXPECT_CONTAINS(name, "name is not valid UTF-8");
+}
+
+// Version 1 (docs/library-format.md, "Versioning"), e.g. a library cached before version 2,
+// written here by the independent writer of reference.hpp.
+TEST(Version1, OldFilesStillLoadBitExact) {
+  for (const MotionLibrary& lib : {fixtures::awkward_library(), fixtures::small_library()}) {
+    const Bytes old = spec_file(lib, 1);
+    ASSERT_EQ(old.size(), spec_file(lib).size() + 8 * lib.trims.size());
+    const MotionLibrary back = decode_library(old);
+    EXPECT_EQ(back, lib);
+    EXPECT_EQ(spec_file(back), spec_file(lib));       // every bit, -0.0 included
+    EXPECT_EQ(encode_library(back), spec_file(lib));  // written back as version 2
+  }
+  const TempDir dir;
+  const std::string path = dir.file("cached-v1.helixlib");
+  write_file(path, spec_file(fixtures::awkward_library(), 1));
+  EXPECT_EQ(load_library(path), fixtures::awkward_library());
+}
+
+TEST(Version1, TurnRateCopiesMustAgree) {
+  SpecWriter spec;
+  spec.file(fixtures::small_library(), 1);
+  const auto with_copy = [&](double copy) {
+    Bytes file = spec.bytes;
+    put_f64(file, spec.offsets.at("trims[1].turn_rate_copy"), copy);
+    SpecWriter::reseal(file);
+    return file;
+  };
+  EXPECT_EQ(decode_error(with_copy(0.1)),
+            "x.helixlib: trims[1] (id 2 \"b\"): the version-1 copy of the turn rate, 0.1, differs "
+            "from condition.turn_rate 0");
+  EXPECT_CONTAINS(decode_error(with_copy(std::numeric_limits<double>::quiet_NaN())),
+                  "the version-1 copy of the turn rate, nan, differs");
+  EXPECT_EQ(decode_library(with_copy(-0.0)), fixtures::small_library());  // -0.0 == 0.0
+}
+
+TEST(Version1, TruncationsAndCountsUseTheVersion1Layout) {
+  SpecWriter spec;
+  spec.file(fixtures::small_library(), 1);
+  for (std::size_t n = 0; n < spec.bytes.size(); ++n) {
+    const Bytes cut(spec.bytes.begin(), spec.bytes.begin() + n);
+    EXPECT_CONTAINS(decode_error(cut), "x.helixlib: truncated at byte " + std::to_string(n) + " ");
+  }
+  Bytes bad = spec.bytes;
+  put_u32(bad, spec.offsets.at("trim_count"), 1000);
+  SpecWriter::reseal(bad);
+  EXPECT_CONTAINS(decode_error(bad), "implausible trim count 1000");
+  EXPECT_CONTAINS(decode_error(bad), "each element needs at least 221");
 }
 
 TEST(Errors, EncodeRefusesInvalidLibraries) {

@@ -22,7 +22,6 @@ Trim make_trim(std::uint32_t id, const std::string& name, Vec3d v_body, double t
   t.id = id;
   t.name = name;
   t.v_body = v_body;
-  t.turn_rate = turn_rate;
   t.condition.speed = v_body.norm();
   t.condition.turn_rate = turn_rate;
   t.condition.climb_rate = climb_rate;

@@ -1,6 +1,6 @@
 // Independent references for the library tests: a bit-at-a-time CRC-32 and a writer of the file
-// format transcribed from docs/library-format.md (not from library_file.cpp), recording where
-// each count and a few values sit so the tests can corrupt them precisely.
+// format, versions 2 and 1, transcribed from docs/library-format.md (not from library_codec.cpp),
+// recording where each count and a few values sit so the tests can corrupt them precisely.
 #pragma once
 
 #include <cstdint>
@@ -25,7 +25,8 @@ inline std::uint32_t bitwise_crc32(std::span<const std::uint8_t> bytes, std::uin
 }
 
 // The file of docs/library-format.md, field by field; `offsets` maps labels such as
-// "trims[1].id" or "maneuvers[0].sample_count" to file offsets.
+// "trims[1].id" or "maneuvers[0].sample_count" to file offsets. Version 1 is version 2 with a
+// copy of condition.turn_rate after each trim's controls ("trims[i].turn_rate_copy").
 class SpecWriter {
  public:
   std::vector<std::uint8_t> bytes;
@@ -83,12 +84,12 @@ class SpecWriter {
     f64(r.solve_time);
   }
 
-  void file(const MotionLibrary& lib) {
+  void file(const MotionLibrary& lib, std::uint32_t version = 2) {
     bytes.clear();
     offsets.clear();
     for (char c : std::string("HELIXLIB")) u8(static_cast<unsigned char>(c));
     mark("version");
-    u32(1);
+    u32(version);
     mark("flags");
     u32(0);
     mark("payload_size");
@@ -115,7 +116,10 @@ class SpecWriter {
       vec3(t.omega_body);
       euler(t.attitude);
       controls(t.controls);
-      f64(t.turn_rate);
+      if (version == 1) {
+        mark(at + ".turn_rate_copy");
+        f64(t.condition.turn_rate);
+      }
       f64(t.power_required);
       f64(t.load_factor);
       report(at + ".report", t.report);
@@ -176,9 +180,9 @@ class SpecWriter {
   }
 };
 
-inline std::vector<std::uint8_t> spec_file(const MotionLibrary& lib) {
+inline std::vector<std::uint8_t> spec_file(const MotionLibrary& lib, std::uint32_t version = 2) {
   SpecWriter w;
-  w.file(lib);
+  w.file(lib, version);
   return w.bytes;
 }
 

@@ -29,10 +29,10 @@ TEST(KinematicLibrary, TrimsAreCoordinated) {
     EXPECT_NEAR(v.y(), 0.0, 1e-12) << t.name << ": flying North";
     EXPECT_NEAR(t.v_body.y(), 0.0, 1e-15) << t.name << ": no side-slip";
     // (16)-(17): omega parallel to e3, omega_body = alpha^T omega_T e3.
-    EXPECT_LT((t.alpha() * t.omega_body - Vec3d(0, 0, t.turn_rate)).norm(), 1e-14) << t.name;
+    EXPECT_LT((t.alpha() * t.omega_body - Vec3d(0, 0, t.turn_rate())).norm(), 1e-14) << t.name;
     // Coordinated turn: tan(phi) = V_h omega / g, n = 1 / cos(phi) when level.
     const double v_h = std::hypot(v.x(), v.y());
-    EXPECT_NEAR(std::tan(t.attitude.phi), v_h * t.turn_rate / kGravity, 1e-12) << t.name;
+    EXPECT_NEAR(std::tan(t.attitude.phi), v_h * t.turn_rate() / kGravity, 1e-12) << t.name;
     if (t.is_level()) {
       EXPECT_NEAR(t.load_factor, 1.0 / std::cos(t.attitude.phi), 1e-12);
     }
@@ -77,7 +77,7 @@ TEST(KinematicLibrary, ManeuversJoinTheirTrims) {
                     1e-12);
       }
       // The track change of the blend: ∫ (omega_i + (omega_j - omega_i) S) dt with ∫S = 1/2.
-      const double blend = 0.5 * (from.turn_rate + to.turn_rate) * m.duration;
+      const double blend = 0.5 * (from.turn_rate() + to.turn_rate()) * m.duration;
       EXPECT_NEAR(m.delta_chi, zero ? 0.0 : kinematics::wrap_angle(blend), 1e-12) << m.name;
       // (27): Δr against the end-corrected trapezoid of the sampled velocities (Euler-Maclaurin:
       // the h^2 term is -(h^2/12)(a(Δt) - a(0)), the trims' centripetal accelerations).
@@ -95,7 +95,7 @@ TEST(KinematicLibrary, ManeuversJoinTheirTrims) {
       };
       const Vec3d v0 = kinematics::dcm_from_euler321(first.attitude) * first.v_body;
       integral -=
-          h * h / 12.0 * (centripetal(to.turn_rate, v_end) - centripetal(from.turn_rate, v0));
+          h * h / 12.0 * (centripetal(to.turn_rate(), v_end) - centripetal(from.turn_rate(), v0));
       EXPECT_LT((integral - m.delta_r_local).norm(), 2e-4) << m.name;
       EXPECT_LT((last.r_local - m.delta_r_local).norm(), 1e-15);
     }

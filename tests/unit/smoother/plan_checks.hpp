@@ -36,7 +36,7 @@ struct Closure {
 inline Vec3d boundary_velocity(const PlannedPrimitive& p, bool at_end) {
   const library::Mat3d r_chi = kinematics::rotation_about_down(p.chi_entry);
   if (p.kind == PrimitiveKind::kTrim) {
-    const double turned = at_end ? p.trim->turn_rate * p.duration : 0.0;
+    const double turned = at_end ? p.trim->turn_rate() * p.duration : 0.0;
     return kinematics::rotation_about_down(p.chi_entry + turned) * p.trim->v_ned();
   }
   const library::ManeuverSample& s =

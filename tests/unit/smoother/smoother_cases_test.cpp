@@ -47,14 +47,14 @@ TEST(SmootherCases, ReferenceMissionCompatibilized) {
   double max_rate = 0.0;
   for (const auto& t : lib.trims) {
     if (std::abs(t.speed() - 30.0) < 1e-9 && t.is_level())
-      max_rate = std::max(max_rate, t.turn_rate);
+      max_rate = std::max(max_rate, t.turn_rate());
   }
   for (int r : {1, 2}) {
     const WaypointDecision& d = smoother.decisions()[r];
     EXPECT_EQ(d.action, Action::kTurn);
     EXPECT_EQ(d.why, Why::kMinimumTime);
     EXPECT_NEAR(d.delta_chi_flown, kinematics::kPi / 2, 1e-12);
-    EXPECT_EQ(lib.find_trim(d.turn_trim)->turn_rate, max_rate);
+    EXPECT_EQ(lib.find_trim(d.turn_trim)->turn_rate(), max_rate);
     EXPECT_GT(d.candidates_evaluated, 0);
     EXPECT_GT(d.candidates_feasible, 0);
   }
@@ -87,7 +87,7 @@ TEST(SmootherCases, ReferenceMissionBaselines) {
     // The instant plan's turns are arcs tangent to both segments: xi = eta = R tan(45 deg).
     const WaypointDecision& d = smoother.decisions()[1];
     const library::Trim& tj = *lib.find_trim(d.turn_trim);
-    EXPECT_NEAR(d.xi, tj.speed() / tj.turn_rate, 1e-9);
+    EXPECT_NEAR(d.xi, tj.speed() / tj.turn_rate(), 1e-9);
     const auto samples = smoother.samples();
     if (mode == PlanningMode::kInstantSwitch) {
       EXPECT_LT(check_samples(samples, true), 1e-3);
@@ -100,7 +100,7 @@ TEST(SmootherCases, ReferenceMissionBaselines) {
         max_rate_step =
             std::max(max_rate_step, (samples[k].omega_body - samples[k - 1].omega_body).norm());
       }
-      EXPECT_LT(max_rate_step, 0.25 * std::abs(tj.turn_rate));
+      EXPECT_LT(max_rate_step, 0.25 * std::abs(tj.turn_rate()));
       EXPECT_LT((samples.back().r_ned - mission.waypoints_ned.back()).norm(), 20.0);
     }
   }
@@ -144,8 +144,8 @@ TEST(SmootherCases, StrategiesPickDifferentTurns) {
     return (a - w[1]).squaredNorm() + (e - w[1]).squaredNorm();
   };
   EXPECT_LT(deviation(deviation_smoother), deviation(time_smoother));
-  EXPECT_LT(std::abs(lib.find_trim(t.turn_trim)->turn_rate),
-            std::abs(lib.find_trim(d.turn_trim)->turn_rate));
+  EXPECT_LT(std::abs(lib.find_trim(t.turn_trim)->turn_rate()),
+            std::abs(lib.find_trim(d.turn_trim)->turn_rate()));
 }
 
 TEST(SmootherCases, CloseWayPointsTurnTheOtherWay) {
@@ -165,7 +165,7 @@ TEST(SmootherCases, CloseWayPointsTurnTheOtherWay) {
   const WaypointDecision& d = smoother.decisions()[1];
   EXPECT_EQ(d.why, Why::kOppositeTurn);
   EXPECT_NEAR(d.delta_chi_flown, a - kinematics::kTwoPi, 1e-12);
-  EXPECT_LT(lib.find_trim(d.turn_trim)->turn_rate, 0.0);
+  EXPECT_LT(lib.find_trim(d.turn_trim)->turn_rate(), 0.0);
   const Closure c = check_plan(smoother, mission, lib);
   EXPECT_LT(c.segment, 1e-3);
   EXPECT_LT(c.track, 1e-9);

@@ -33,7 +33,7 @@ inline Vec3d integrate_trim(const library::Trim& trim, const Vec3d& r0, double c
   const double h = duration / steps;
   const Vec3d v = trim.v_ned();
   auto velocity = [&](double t) {
-    const double chi = chi0 + trim.turn_rate * t;
+    const double chi = chi0 + trim.turn_rate() * t;
     return Vec3d(std::cos(chi) * v.x() - std::sin(chi) * v.y(),
                  std::sin(chi) * v.x() + std::cos(chi) * v.y(), v.z());
   };

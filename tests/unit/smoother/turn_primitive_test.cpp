@@ -21,8 +21,9 @@ struct Fixture {
   int fastest_turn(double sense) const {
     int best = -1;
     for (int j : index.level_turns(level)) {
-      if (index.trim(j).turn_rate * sense <= 0) continue;
-      if (best < 0 || std::abs(index.trim(j).turn_rate) > std::abs(index.trim(best).turn_rate)) {
+      if (index.trim(j).turn_rate() * sense <= 0) continue;
+      if (best < 0 ||
+          std::abs(index.trim(j).turn_rate()) > std::abs(index.trim(best).turn_rate())) {
         best = j;
       }
     }
@@ -43,7 +44,7 @@ Vec3d fly(const Fixture& f, const TurnCandidate& c, const Vec3d& a, double chi0)
   const Vec3d cc = integrate_trim(tj, b, chi_b, c.coasting_time);
   p.maneuver = c.m_jk;
   p.r_ned_entry = cc;
-  p.chi_entry = chi_b + tj.turn_rate * c.coasting_time;
+  p.chi_entry = chi_b + tj.turn_rate() * c.coasting_time;
   return exit_position(p);
 }
 
@@ -58,7 +59,7 @@ TEST(TurnPrimitive, Symmetric90DegreeTurnWithNullTrackChanges) {
   EXPECT_EQ(c.m_ij->delta_chi, 0.0);
   EXPECT_EQ(c.m_jk->delta_chi, 0.0);
   // (36) with Δχ_ij = Δχ_jk = 0.
-  EXPECT_NEAR(c.coasting_time, (kinematics::kPi / 2) / f.index.trim(j).turn_rate, 1e-12);
+  EXPECT_NEAR(c.coasting_time, (kinematics::kPi / 2) / f.index.trim(j).turn_rate(), 1e-12);
   EXPECT_NEAR(c.transition_time, c.m_ij->duration + c.coasting_time + c.m_jk->duration, 1e-12);
   // M_jk is M_ij flown backwards: the path is symmetric about the bisector, xi = eta.
   EXPECT_NEAR(c.xi, c.eta, 1e-9 * c.xi);
@@ -77,8 +78,8 @@ TEST(TurnPrimitive, NonNullTrackChangesAndTheLoopOf38) {
   const library::Maneuver& in = *f.index.maneuver(f.level, j);
   const library::Maneuver& out = *f.index.maneuver(j, f.level);
   // The blend's track change: Δt (omega_i + omega_j) / 2, here omega_i = 0.
-  EXPECT_NEAR(in.delta_chi, 0.5 * tj.turn_rate * in.duration, 1e-12);
-  EXPECT_NEAR(out.delta_chi, 0.5 * tj.turn_rate * out.duration, 1e-12);
+  EXPECT_NEAR(in.delta_chi, 0.5 * tj.turn_rate() * in.duration, 1e-12);
+  EXPECT_NEAR(out.delta_chi, 0.5 * tj.turn_rate() * out.duration, 1e-12);
   for (double turn_deg : {-120.0, -60.0}) {
     const double delta_chi = deg(turn_deg);
     const Vec3d t_next(std::cos(delta_chi), std::sin(delta_chi), 0.0);
@@ -86,7 +87,8 @@ TEST(TurnPrimitive, NonNullTrackChangesAndTheLoopOf38) {
     TurnCandidate c;
     ASSERT_TRUE(evaluate_turn(corner, delta_chi, tj, j, in, out, &c));
     EXPECT_FALSE(c.loop);
-    EXPECT_NEAR(c.coasting_time, (delta_chi - in.delta_chi - out.delta_chi) / tj.turn_rate, 1e-12);
+    EXPECT_NEAR(c.coasting_time, (delta_chi - in.delta_chi - out.delta_chi) / tj.turn_rate(),
+                1e-12);
     const Vec3d w(0.0, 0.0, 0.0);
     const Vec3d d = fly(f, c, w - c.xi * Vec3d::UnitX(), 0.0);
     EXPECT_LT((d - (w + c.eta * t_next)).norm(), 1e-6) << turn_deg;
@@ -99,7 +101,7 @@ TEST(TurnPrimitive, NonNullTrackChangesAndTheLoopOf38) {
   ASSERT_TRUE(evaluate_turn(corner, small, tj, j, in, out, &c));
   EXPECT_TRUE(c.loop);
   EXPECT_NEAR(c.coasting_time,
-              (small - kinematics::kTwoPi - in.delta_chi - out.delta_chi) / tj.turn_rate, 1e-12);
+              (small - kinematics::kTwoPi - in.delta_chi - out.delta_chi) / tj.turn_rate(), 1e-12);
   EXPECT_NEAR(c.delta_chi, small - kinematics::kTwoPi, 1e-12);
   // A right-turn trim is no candidate for a left turn.
   TurnCandidate wrong;
