@@ -14,3 +14,10 @@ add_subdirectory(integration)
 add_subdirectory(bench)
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-format.sh)
+
+# The rules of the house (docs/architecture.md): libcore pure and layered, DDS in one place;
+# and a self-test that the checker rejects a tree that breaks each rule.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME house_rules COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/rules/check_house_rules.py)
+add_test(NAME house_rules_selftest
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/rules/test_house_rules.py)

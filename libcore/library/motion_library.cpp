@@ -35,6 +35,15 @@ std::uint32_t next_id(const std::vector<Item>& items, const char* kind) {
 
 }  // namespace
 
+vehicle::State<double> Trim::state(double altitude) const {
+  vehicle::State<double> x;
+  x.v_body = v_body;
+  x.omega_body = omega_body;
+  x.attitude = attitude;
+  x.r_ned = Vec3d(0.0, 0.0, -altitude);
+  return x;
+}
+
 bool Trim::operator==(const Trim& o) const {
   return id == o.id && name == o.name && same(condition, o.condition) && v_body == o.v_body &&
          omega_body == o.omega_body && same(attitude, o.attitude) && same(controls, o.controls) &&

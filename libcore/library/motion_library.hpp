@@ -55,6 +55,8 @@ struct Trim {
   double climb_rate() const { return -v_ned().z(); }  // m/s, positive up
   bool is_straight() const { return turn_rate == 0.0; }
   bool is_level() const { return condition.climb_rate == 0.0; }
+  // The vehicle state flying this trim at `altitude`, over the origin with its heading psi.
+  vehicle::State<double> state(double altitude) const;
   bool operator==(const Trim& o) const;
 };
 

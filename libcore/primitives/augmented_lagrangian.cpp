@@ -143,12 +143,13 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
     res.penalty = mu_;
     last_termination = summary.message;
     if (!std::isfinite(res.violation)) {
-      res.message = "constraint values not finite";
+      res.status = AlResult::Status::kNotFinite;
+      res.reason = "constraint values not finite";
       return res;
     }
     if (res.violation <= options.constraint_tolerance &&
         res.optimality <= options.optimality_tolerance) {
-      res.converged = true;
+      res.status = AlResult::Status::kConverged;
       return res;
     }
     for (Term* t : terms_) t->update_multipliers();
@@ -166,7 +167,7 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
     << options.constraint_tolerance << "), optimality " << res.optimality << " (tolerance "
     << options.optimality_tolerance << "), penalty " << mu_
     << ", last Ceres termination: " << last_termination;
-  res.message = s.str();
+  res.reason = s.str();
   return res;
 }
 

@@ -25,13 +25,15 @@ struct AlOptions {
 };
 
 struct AlResult {
-  bool converged = false;
+  enum class Status { kConverged, kNotConverged, kNotFinite };
+  Status status = Status::kNotConverged;
   int outer_iterations = 0;
   int inner_iterations = 0;
   double violation = 0.0;   // scaled, max over all constraints
   double optimality = 0.0;  // KKT residual with least-squares multipliers (kkt_residual.hpp)
   double penalty = 0.0;     // final mu
-  std::string message;
+  std::string reason;       // empty when converged
+  bool ok() const { return status == Status::kConverged; }
 };
 
 // Builds the AL terms into a ceres::Problem that already holds the objective residuals

@@ -17,14 +17,7 @@ namespace helix::primitives {
 namespace {
 
 StateVec trim_state(const library::Trim& t, double altitude) {
-  vehicle::State<double> x;
-  x.v_body = t.v_body;
-  x.omega_body = t.omega_body;
-  x.phi = t.attitude.phi;
-  x.theta = t.attitude.theta;
-  x.psi = t.attitude.psi;
-  x.r_ned = kinematics::Vec3<double>(0.0, 0.0, -altitude);
-  return pack(x, t.controls);
+  return pack(t.state(altitude), t.controls);
 }
 
 RateVec controls_vec(const vehicle::Controls<double>& u) {
@@ -201,7 +194,7 @@ library::ManeuverSample sample_of(const vehicle::VehicleParams& params,
   m.r_local = x.segment<3>(ix::kR) - r0;
   m.v_body = x.segment<3>(ix::kV);
   m.omega_body = x.segment<3>(ix::kOmega);
-  m.attitude = kinematics::Euler321<double>{x(ix::kPsi), x(ix::kTheta), x(ix::kPhi)};
+  m.attitude = state_of(x.data()).attitude;
   m.controls = controls_of(x.data());
   m.load_factor = path_outputs(params, env, x, false).load_factor;
   return m;
@@ -214,9 +207,7 @@ void describe(const vehicle::VehicleParams& params, const vehicle::Environment& 
   const StateVec& xe = g.x.back();
   m->duration = g.duration;
   m->delta_r_local = xe.segment<3>(ix::kR) - r0;
-  const kinematics::Mat3<double> alpha_end = kinematics::dcm_from_euler321(
-      kinematics::Euler321<double>{xe(ix::kPsi), xe(ix::kTheta), xe(ix::kPhi)});
-  m->delta_rotation = alpha_end * from.alpha().transpose();
+  m->delta_rotation = state_of(xe.data()).alpha() * from.alpha().transpose();
   m->delta_chi = kinematics::wrap_angle(xe(ix::kPsi) - to.attitude.psi);
   m->samples.clear();
   const double h = g.duration / g.elements();
@@ -281,15 +272,15 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
     out.levels.push_back(level);
     m.report.iterations += level.al.inner_iterations;
     m.report.outer_iterations += level.al.outer_iterations;
-    if (level.al.converged && level.finer_defect <= options.refinement_tolerance) {
+    if (level.al.ok() && level.finer_defect <= options.refinement_tolerance) {
       good = g;
       good_level = out.levels.size() - 1;
       have_good = true;
     }
     const bool at_cap = 2 * g.elements() > options.max_elements;
-    const bool fine_enough = level.al.converged && duration_settled &&
-                             level.finer_defect <= options.refinement_tolerance;
-    const bool capped = at_cap && level.al.converged && duration_settled;
+    const bool fine_enough =
+        level.al.ok() && duration_settled && level.finer_defect <= options.refinement_tolerance;
+    const bool capped = at_cap && level.al.ok() && duration_settled;
     if (fine_enough || capped) {
       if (!options.verify) {
         refined = fine_enough;
@@ -309,7 +300,7 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
     }
     // At the cap a converged solution not yet accepted (Delta t still moving) also gets the
     // refinements up to max_elements_verification.
-    if (at_cap && (!level.al.converged || 2 * g.elements() > options.max_elements_verification)) {
+    if (at_cap && (!level.al.ok() || 2 * g.elements() > options.max_elements_verification)) {
       break;
     }
     g = subdivide(params, options.environment, g);
@@ -319,7 +310,7 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   // A finer grid that did not converge (the solution changed character there, e.g. a path
   // constraint became active) falls back to the last grid that converged with its finer defect
   // in tolerance, if that one verifies: its Delta t may still move by more than 1 %.
-  if (!refined && options.verify && have_good && !out.levels.back().al.converged) {
+  if (!refined && options.verify && have_good && !out.levels.back().al.ok()) {
     describe(params, options.environment, good, from, to, &m);
     const library::ManeuverVerification check =
         verify_maneuver(params, options.environment, good, to, m, options.verification);
@@ -336,15 +327,15 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   m.report.constraint_violation = last.al.violation;
   m.report.optimality = last.al.optimality;
   m.report.residual = max_scaled_defect(params, options.environment, g, s);
-  m.report.converged = last.al.converged && refined;
+  m.report.converged = last.al.ok() && refined;
   describe(params, options.environment, g, from, to, &m);
   out.grid = g;
   if (options.verify && !verified) {
     m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
   }
   std::ostringstream why;
-  if (!last.al.converged) {
-    why << last.al.message;
+  if (!last.al.ok()) {
+    why << last.al.reason;
   } else if (options.verify && !m.verification.passed) {
     why << "re-simulation outside tolerances: speed " << m.verification.speed_error
         << " m/s, attitude " << m.verification.attitude_error << " rad, body rate "

@@ -43,12 +43,10 @@ TrimPoint<T> point_of(const T* z, double altitude) {
   TrimPoint<T> p;
   p.x.v_body = kinematics::Vec3<T>(z[0], z[1], z[2]);
   p.x.omega_body = kinematics::Vec3<T>(z[3], z[4], z[5]);
-  p.x.psi = z[6];
-  p.x.theta = z[7];
-  p.x.phi = z[8];
+  p.x.attitude = kinematics::Euler321<T>{z[6], z[7], z[8]};
   p.x.r_ned = kinematics::Vec3<T>(T(0.0), T(0.0), T(-altitude));
   p.u = vehicle::Controls<T>{z[9], z[10], z[11], z[12]};
-  p.alpha = kinematics::dcm_from_euler321(kinematics::Euler321<T>{z[6], z[7], z[8]});
+  p.alpha = p.x.alpha();
   return p;
 }
 
@@ -81,9 +79,9 @@ struct SquareTrimResidual {
     const TrimPoint<T> p = point_of(z, request.condition.altitude);
     dynamics_residuals<T>(*params, env, target, p, r, nullptr);
     if (hover || request.piloting == PilotingCondition::kHeading) {
-      r[12] = p.x.psi - T(request.heading);
+      r[12] = p.x.attitude.psi - T(request.heading);
     } else if (request.piloting == PilotingCondition::kRoll) {
-      r[12] = p.x.phi - T(request.roll);
+      r[12] = p.x.attitude.phi - T(request.roll);
     } else {
       const T b2_dot_v = p.x.v_body(1);  // v_body . b2 (24e)
       r[12] = b2_dot_v - T(request.condition.speed * std::sin(request.condition.sideslip));
@@ -228,7 +226,7 @@ TrimSolution finish(const vehicle::VehicleParams& params, const TrimRequest& req
   t.condition = request.condition;
   t.v_body = p.x.v_body;
   t.omega_body = p.x.omega_body;
-  t.attitude = kinematics::Euler321<double>{p.x.psi, p.x.theta, p.x.phi};
+  t.attitude = p.x.attitude;
   t.controls = p.u;
   t.turn_rate = request.condition.turn_rate;
   t.power_required = s.outputs.power_required;
@@ -359,10 +357,10 @@ TrimSolution solve_min_power_trim(const vehicle::VehicleParams& params, const Tr
   TrimSolution s = finish(params, request, options, z, al.equality_violation(), res.violation,
                           res.inner_iterations, res.outer_iterations);
   s.trim.report.optimality = res.optimality;
-  s.trim.report.converged = s.trim.report.converged && res.converged;
-  if (s.ok() && !res.converged) {
+  s.trim.report.converged = s.trim.report.converged && res.ok();
+  if (s.ok() && !res.ok()) {
     s.status = TrimStatus::kNotConverged;
-    s.reason = res.message;
+    s.reason = res.reason;
   }
   return s;
 }

@@ -103,13 +103,13 @@ library::ManeuverVerification verify_maneuver(const vehicle::VehicleParams& para
     return v;
   }
   if (end_state != nullptr) *end_state = y;
-  const kinematics::Vec3<double> vb = y.segment<3>(ix::kV);
-  const kinematics::Vec3<double> wb = y.segment<3>(ix::kOmega);
-  const double phi = y(ix::kPhi), theta = y(ix::kTheta), psi = y(ix::kPsi);
-  const kinematics::Mat3<double> alpha =
-      kinematics::dcm_from_euler321(kinematics::Euler321<double>{psi, theta, phi});
+  const vehicle::State<double> end = vehicle::unpack_state(y.data());
+  const kinematics::Vec3<double>& vb = end.v_body;
+  const kinematics::Vec3<double>& wb = end.omega_body;
+  const kinematics::Mat3<double> alpha = end.alpha();
   v.speed_error = std::abs(vb.norm() - to.v_body.norm());
-  v.attitude_error = std::max(std::abs(phi - to.attitude.phi), std::abs(theta - to.attitude.theta));
+  v.attitude_error = std::max(std::abs(end.attitude.phi - to.attitude.phi),
+                              std::abs(end.attitude.theta - to.attitude.theta));
   // (26m): omega(Delta t) = alpha(Delta t)^T omega_Tj e3.
   v.body_rate_error =
       (wb - alpha.transpose() * kinematics::Vec3<double>(0, 0, to.turn_rate)).norm();

@@ -14,35 +14,15 @@ bool StepInputs::operator==(const StepInputs& other) const {
 }
 
 StateVector pack(const vehicle::State<double>& s) {
-  return {s.v_body.x(),
-          s.v_body.y(),
-          s.v_body.z(),
-          s.omega_body.x(),
-          s.omega_body.y(),
-          s.omega_body.z(),
-          s.phi,
-          s.theta,
-          s.psi,
-          s.r_ned.x(),
-          s.r_ned.y(),
-          s.r_ned.z()};
+  StateVector x;
+  vehicle::pack_state(s, x.data());
+  return x;
 }
 
-vehicle::State<double> unpack(const StateVector& x) {
-  vehicle::State<double> s;
-  s.v_body = Vec3(x[0], x[1], x[2]);
-  s.omega_body = Vec3(x[3], x[4], x[5]);
-  s.phi = x[6];
-  s.theta = x[7];
-  s.psi = x[8];
-  s.r_ned = Vec3(x[9], x[10], x[11]);
-  return s;
-}
+vehicle::State<double> unpack(const StateVector& x) { return vehicle::unpack_state(x.data()); }
 
 Vec3 wind_body(const vehicle::State<double>& s, const StepInputs& inputs) {
-  const kinematics::Mat3<double> alpha =
-      kinematics::dcm_from_euler321(kinematics::Euler321<double>{s.psi, s.theta, s.phi});
-  return alpha.transpose() * inputs.wind_ned + inputs.gust_body;
+  return s.alpha().transpose() * inputs.wind_ned + inputs.gust_body;
 }
 
 vehicle::State<double> air_relative(const vehicle::State<double>& inertial,
@@ -53,35 +33,17 @@ vehicle::State<double> air_relative(const vehicle::State<double>& inertial,
 }
 
 bool Dynamics::operator()(const double* x, double* x_dot) const {
-  StateVector state;
-  for (int i = 0; i < kStateSize; ++i) state[i] = x[i];
-  const vehicle::State<double> inertial = unpack(state);
+  const vehicle::State<double> inertial = vehicle::unpack_state(x);
   const Vec3 w_body = wind_body(inertial, inputs_);
   vehicle::State<double> air = inertial;
   air.v_body = inertial.v_body - w_body;
   const vehicle::Derivative<double> d =
       vehicle::evaluate<double>(*params_, air, inputs_.controls, environment_, nullptr);
   const Vec3 v_dot = d.v_body_dot - inertial.omega_body.cross(w_body);
-  const kinematics::Mat3<double> alpha = kinematics::dcm_from_euler321(
-      kinematics::Euler321<double>{inertial.psi, inertial.theta, inertial.phi});
-  const Vec3 r_dot = d.r_ned_dot + alpha * w_body;
-  const double out[kStateSize] = {v_dot.x(),
-                                  v_dot.y(),
-                                  v_dot.z(),
-                                  d.omega_body_dot.x(),
-                                  d.omega_body_dot.y(),
-                                  d.omega_body_dot.z(),
-                                  d.phi_dot,
-                                  d.theta_dot,
-                                  d.psi_dot,
-                                  r_dot.x(),
-                                  r_dot.y(),
-                                  r_dot.z()};
+  const Vec3 r_dot = d.r_ned_dot + inertial.alpha() * w_body;
+  vehicle::pack_state(v_dot, d.omega_body_dot, d.attitude_dot, r_dot, x_dot);
   bool finite = true;
-  for (int i = 0; i < kStateSize; ++i) {
-    x_dot[i] = out[i];
-    finite = finite && std::isfinite(out[i]);
-  }
+  for (int i = 0; i < kStateSize; ++i) finite = finite && std::isfinite(x_dot[i]);
   return finite;
 }
 

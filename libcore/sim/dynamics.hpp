@@ -8,14 +8,15 @@
 
 #include "kinematics/types.hpp"
 #include "vehicle/model.hpp"
+#include "vehicle/state_vector.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 namespace helix::sim {
 
 using Vec3 = kinematics::Vec3<double>;
 
-// x = (u, v, w inertial in B; p, q, r; phi, theta, psi; north, east, down).
-inline constexpr int kStateSize = 12;
+// x = (u, v, w inertial in B; p, q, r; phi, theta, psi; north, east, down): vehicle's packing.
+using vehicle::kStateSize;
 using StateVector = std::array<double, kStateSize>;
 
 // Inputs held constant (zero-order hold) over one control step.

@@ -75,7 +75,7 @@ const SensorFrame& Sensors::update(const Truth& truth) {
     s.step = k;
     s.time = truth.time;
     s.heading = kinematics::wrap_angle(heading_error_.measure(
-        config_.heading.heading, truth.state.psi, heading_.period_s, heading_.rng));
+        config_.heading.heading, truth.state.attitude.psi, heading_.period_s, heading_.rng));
     heading_.line.push(k + heading_.delay, s);
   }
   if (air_data_.due(k)) {

@@ -50,7 +50,7 @@ const StepOutput& Simulator::step(const vehicle::Controls<double>& command) {
   StepInputs next = inputs_;
   next.controls = actuators_.step(command, k);
   output_.commands = actuators_.status();
-  if (!output_.ok) return output_;
+  if (!output_.ok()) return output_;
   // Gust of [t_k, t_k+1] from the state at t_k (frozen over the step).
   next.gust_body = turbulence_.step(step_, output_.truth.airspeed, -output_.truth.state.r_ned.z());
   const bool changed = first_step_ || !(next == inputs_);
@@ -60,12 +60,14 @@ const StepOutput& Simulator::step(const vehicle::Controls<double>& command) {
   StateVector x = x_;
   std::string error = integrator_->advance(t_end, changed, &x);
   first_step_ = false;
-  if (error.empty() && !(std::abs(x[7]) < kMaxPitch)) {
+  StepOutput::Status status = StepOutput::Status::kIntegrationFailed;
+  if (error.empty() && !(std::abs(x[vehicle::state_index::kTheta]) < kMaxPitch)) {
+    status = StepOutput::Status::kAttitudeSingular;
     error = "pitch attitude beyond +-86 deg (Euler 3-2-1 singularity): run stopped";
   }
   if (!error.empty()) {
-    output_.ok = false;
-    output_.error = "step " + std::to_string(k) + ": " + error;
+    output_.status = status;
+    output_.reason = "step " + std::to_string(k) + ": " + error;
     return output_;
   }
   x_ = x;
@@ -81,8 +83,7 @@ void Simulator::update_truth() {
   t.step = output_.step;
   t.time = output_.time;
   t.state = unpack(x_);
-  const kinematics::Mat3<double> alpha = kinematics::dcm_from_euler321(
-      kinematics::Euler321<double>{t.state.psi, t.state.theta, t.state.phi});
+  const kinematics::Mat3<double> alpha = t.state.alpha();
   const Vec3 w_body = wind_body(t.state, inputs_);
   t.velocity_ned = alpha * t.state.v_body;
   t.air_velocity_body = t.state.v_body - w_body;

@@ -17,16 +17,18 @@
 
 namespace helix::sim {
 
-// Everything a step produced. `ok` is false once the integration failed (diverged or left the
-// model's domain); the truth is then frozen and `error` says why, until the next reset().
+// Everything a step produced. ok() is false once the integration failed (diverged or left the
+// model's domain); the truth is then frozen and `reason` says why, until the next reset().
 struct StepOutput {
+  enum class Status { kOk, kIntegrationFailed, kAttitudeSingular };
   std::uint64_t step = 0;
   double time = 0.0;
-  bool ok = true;
-  std::string error;
+  Status status = Status::kOk;
+  std::string reason;
   Truth truth;
   SensorFrame sensors;
   CommandStatus commands;
+  bool ok() const { return status == Status::kOk; }
 };
 
 class Simulator {

@@ -131,7 +131,8 @@ struct SegmentDecision {
 };
 
 enum class PlanError : std::uint8_t {
-  kNone,
+  kNone,        // planned
+  kNotPlanned,  // no plan() has finished yet
   kTooFewWaypoints,
   kBadWaypoint,  // NaN / infinite
   kDuplicateWaypoint,
@@ -147,11 +148,10 @@ enum class PlanError : std::uint8_t {
 };
 
 struct PlanStatus {
-  bool ok = false;
-  PlanError error = PlanError::kNone;
+  PlanError error = PlanError::kNotPlanned;
   int waypoint = -1;               // the offending way-point or segment, -1 when none
   std::array<char, 256> reason{};  // NUL-terminated, empty when ok
-  const char* message() const { return reason.data(); }
+  bool ok() const { return error == PlanError::kNone; }
 };
 
 // One point of the sampled goal trajectory (section IV-B's P_i*).

@@ -49,7 +49,6 @@ Smoother::Smoother(const library::MotionLibrary& library, const Capacities& capa
 }
 
 bool Smoother::fail(PlanError error, int where, const char* format, ...) {
-  status_.ok = false;
   status_.error = error;
   status_.waypoint = where;
   va_list args;
@@ -95,7 +94,7 @@ const PlanStatus& Smoother::plan(const Mission& mission, const PlanOptions& opti
     }
     n_samples_ = static_cast<std::size_t>(count);
   }
-  status_.ok = true;
+  status_.error = PlanError::kNone;
   return status_;
 }
 

@@ -18,7 +18,7 @@ using Jet = ceres::Jet<double, kVars>;
 
 Eigen::Matrix<double, kLinearStates, 1> linear_state_of(const State<double>& x) {
   Eigen::Matrix<double, kLinearStates, 1> s;
-  s << x.v_body, x.omega_body, x.phi, x.theta;
+  s << x.v_body, x.omega_body, x.attitude.phi, x.attitude.theta;
   return s;
 }
 
@@ -30,9 +30,9 @@ LinearModel linearize(const VehicleParams& params, const TrimResult& trim, const
     x.v_body(i) = Jet(s0(i), i);
     x.omega_body(i) = Jet(s0(3 + i), 3 + i);
   }
-  x.phi = Jet(s0(6), 6);
-  x.theta = Jet(s0(7), 7);
-  x.psi = Jet(trim.state.psi);
+  x.attitude.phi = Jet(s0(6), 6);
+  x.attitude.theta = Jet(s0(7), 7);
+  x.attitude.psi = Jet(trim.state.attitude.psi);
   x.r_ned = trim.state.r_ned.cast<Jet>();
   u.a1 = Jet(trim.controls.a1, 8);
   u.b1 = Jet(trim.controls.b1, 9);
@@ -41,7 +41,7 @@ LinearModel linearize(const VehicleParams& params, const TrimResult& trim, const
   const Derivative<Jet> d = evaluate(params, x, u, env, static_cast<Outputs<Jet>*>(nullptr));
   Jet f[kLinearStates] = {d.v_body_dot(0),     d.v_body_dot(1),     d.v_body_dot(2),
                           d.omega_body_dot(0), d.omega_body_dot(1), d.omega_body_dot(2),
-                          d.phi_dot,           d.theta_dot};
+                          d.attitude_dot.phi,  d.attitude_dot.theta};
   LinearModel lm;
   for (int i = 0; i < kLinearStates; ++i) {
     lm.a.row(i) = f[i].v.head<kLinearStates>().transpose();

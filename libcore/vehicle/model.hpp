@@ -16,15 +16,17 @@
 
 namespace helix::vehicle {
 
-// x = (v_body, omega_body, Euler 3-2-1 phi, theta, psi, r_ned); velocities air-relative (no wind).
+// x = (v_body, omega_body, attitude, r_ned); velocities air-relative (no wind). The attitude is
+// the Euler 3-2-1 parametrisation p of alpha = R_{E->B} (26e); state_vector.hpp packs x.
 template <class T>
 struct State {
   kinematics::Vec3<T> v_body = kinematics::Vec3<T>::Zero();      // u, v, w [m/s]
   kinematics::Vec3<T> omega_body = kinematics::Vec3<T>::Zero();  // p, q, r [rad/s]
-  T phi = T(0.0);
-  T theta = T(0.0);
-  T psi = T(0.0);
-  kinematics::Vec3<T> r_ned = kinematics::Vec3<T>::Zero();  // m, altitude = -r_ned.z()
+  kinematics::Euler321<T> attitude;                              // psi, theta, phi [rad]
+  kinematics::Vec3<T> r_ned = kinematics::Vec3<T>::Zero();       // m, altitude = -r_ned.z()
+
+  kinematics::Mat3<T> alpha() const { return kinematics::dcm_from_euler321(attitude); }
+  T altitude() const { return -r_ned.z(); }
 };
 
 // u = (A1 lateral cyclic, B1 longitudinal cyclic, theta0 main rotor, theta0 tail rotor) [rad].
@@ -38,13 +40,12 @@ struct Controls {
   T theta0_tr = T(0.0);
 };
 
+// x_dot, member by member as State: attitude_dot holds (psi_dot, theta_dot, phi_dot) (26e).
 template <class T>
 struct Derivative {
   kinematics::Vec3<T> v_body_dot;
   kinematics::Vec3<T> omega_body_dot;
-  T phi_dot;
-  T theta_dot;
-  T psi_dot;
+  kinematics::Euler321<T> attitude_dot;
   kinematics::Vec3<T> r_ned_dot;
 };
 
@@ -78,7 +79,7 @@ template <class T>
 Derivative<T> evaluate(const VehicleParams& p, const State<T>& x, const Controls<T>& u,
                        const Environment& env, Outputs<T>* out) {
   using kinematics::Vec3;
-  const T altitude = -x.r_ned.z();
+  const T altitude = x.altitude();
   const T rho = isa_density(altitude, env.temperature_offset);
   const MainRotorLoads<T> mr =
       main_rotor_loads(p.main_rotor, rho, x.v_body, x.omega_body, u.a1, u.b1, u.theta0_mr);
@@ -99,10 +100,10 @@ Derivative<T> evaluate(const VehicleParams& p, const State<T>& x, const Controls
 
   using std::cos;
   using std::sin;
-  const T c_theta = cos(x.theta);
-  const T s_theta = sin(x.theta);
-  const T c_phi = cos(x.phi);
-  const T s_phi = sin(x.phi);
+  const T c_theta = cos(x.attitude.theta);
+  const T s_theta = sin(x.attitude.theta);
+  const T c_phi = cos(x.attitude.phi);
+  const T s_phi = sin(x.attitude.phi);
   const Vec3<T> g_body(-s_theta, s_phi * c_theta, c_phi * c_theta);  // alpha^T e3
 
   Derivative<T> d;
@@ -111,15 +112,12 @@ Derivative<T> evaluate(const VehicleParams& p, const State<T>& x, const Controls
   // (1b) with h = J omega at the CG: J omega_dot + omega x J omega = m_aero.
   const Vec3<T> h = p.inertia.template cast<T>() * x.omega_body;
   d.omega_body_dot = p.inertia_inv.template cast<T>() * (m_aero - x.omega_body.cross(h));
-  const kinematics::Mat3<T> rates = kinematics::euler321_rates_from_body_rates(x.theta, x.phi);
+  const kinematics::Mat3<T> rates =
+      kinematics::euler321_rates_from_body_rates(x.attitude.theta, x.attitude.phi);
   const Vec3<T> euler_dot = rates * x.omega_body;
-  d.psi_dot = euler_dot(0);
-  d.theta_dot = euler_dot(1);
-  d.phi_dot = euler_dot(2);
+  d.attitude_dot = kinematics::Euler321<T>{euler_dot(0), euler_dot(1), euler_dot(2)};
   // (2): r_dot = alpha v_body.
-  const kinematics::Mat3<T> alpha =
-      kinematics::dcm_from_euler321(kinematics::Euler321<T>{x.psi, x.theta, x.phi});
-  d.r_ned_dot = alpha * x.v_body;
+  d.r_ned_dot = x.alpha() * x.v_body;
 
   if (out != nullptr) {
     using std::pow;

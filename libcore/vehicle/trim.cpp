@@ -28,9 +28,9 @@ void build(const FlightCondition& fc, const Eigen::Matrix<T, kN, 1>& z, State<T>
   const kinematics::Mat3<T> alpha = kinematics::dcm_from_euler321(e);
   const kinematics::Vec3<T> v_ned(T(vh), T(0.0), T(-fc.climb_rate));
   const kinematics::Vec3<T> w_ned(T(0.0), T(0.0), T(fc.turn_rate));
-  x.theta = z(0);
-  x.phi = z(1);
-  x.psi = z(2);
+  x.attitude.theta = z(0);
+  x.attitude.phi = z(1);
+  x.attitude.psi = z(2);
   x.v_body = alpha.transpose() * v_ned;
   x.omega_body = alpha.transpose() * w_ned;
   x.r_ned = kinematics::Vec3<T>(T(0.0), T(0.0), T(-fc.altitude));
@@ -105,15 +105,16 @@ TrimResult solve(const VehicleParams& p, const FlightCondition& fc, const Enviro
   }
   res.iterations = it;
   res.residual_norm = r.allFinite() ? r.cwiseAbs().maxCoeff() : INFINITY;
-  res.converged = res.residual_norm <= opt.tolerance;
+  res.status = res.residual_norm <= opt.tolerance ? TrimResult::Status::kConverged
+                                                  : TrimResult::Status::kNotConverged;
   build(fc, z, res.state, res.controls);
   evaluate(p, res.state, res.controls, env, &res.outputs);
-  if (!res.converged) {
+  if (!res.ok()) {
     std::ostringstream s;
     s << "trim did not converge at V = " << fc.speed << " m/s, climb " << fc.climb_rate
       << " m/s, turn " << fc.turn_rate << " rad/s: max residual " << res.residual_norm << " after "
       << it << " Newton iterations";
-    res.message = s.str();
+    res.reason = s.str();
   }
   const double u[4] = {res.controls.a1, res.controls.b1, res.controls.theta0_mr,
                        res.controls.theta0_tr};
@@ -138,8 +139,8 @@ TrimResult solve(const VehicleParams& p, const FlightCondition& fc, const Enviro
 
 Vec unknowns_of(const TrimResult& t) {
   Vec z;
-  z << t.state.theta, t.state.phi, t.state.psi, t.controls.a1, t.controls.b1, t.controls.theta0_mr,
-      t.controls.theta0_tr;
+  z << t.state.attitude.theta, t.state.attitude.phi, t.state.attitude.psi, t.controls.a1,
+      t.controls.b1, t.controls.theta0_mr, t.controls.theta0_tr;
   return z;
 }
 
@@ -150,14 +151,15 @@ TrimResult trim(const VehicleParams& params, const FlightCondition& condition,
   if (!(condition.speed >= 0.0) || std::abs(condition.climb_rate) > condition.speed + 1e-12) {
     TrimResult bad;
     bad.condition = condition;
-    bad.message = "flight condition needs speed >= |climb rate| (speed is |v|)";
+    bad.status = TrimResult::Status::kInvalidCondition;
+    bad.reason = "flight condition needs speed >= |climb rate| (speed is |v|)";
     bad.residual_norm = INFINITY;
     return bad;
   }
   const Vec z0 =
       warm_start != nullptr ? unknowns_of(*warm_start) : initial_guess(params, condition, env);
   TrimResult res = solve(params, condition, env, z0, options);
-  if (res.converged || warm_start != nullptr) return res;
+  if (res.ok() || warm_start != nullptr) return res;
   // Continuation from hover in speed, climb and turn rate scaled along.
   const int steps = std::max(2, static_cast<int>(std::ceil(condition.speed / 5.0)));
   Vec z = initial_guess(params, condition, env);
@@ -169,7 +171,7 @@ TrimResult trim(const VehicleParams& params, const FlightCondition& condition,
     fc.climb_rate = condition.climb_rate * s;
     fc.turn_rate = condition.turn_rate * s;
     last = solve(params, fc, env, z, options);
-    if (!last.converged) return res;
+    if (!last.ok()) return res;
     z = unknowns_of(last);
   }
   return last;
@@ -186,8 +188,8 @@ std::vector<TrimResult> trim_sweep(const VehicleParams& params, const FlightCond
     FlightCondition fc = base;
     fc.speed = from + i * step;
     TrimResult r = trim(params, fc, env, have_prev ? &prev : nullptr);
-    if (!r.converged && have_prev) r = trim(params, fc, env, nullptr);
-    have_prev = r.converged;
+    if (!r.ok() && have_prev) r = trim(params, fc, env, nullptr);
+    have_prev = r.ok();
     if (have_prev) prev = r;
     out.push_back(r);
   }

@@ -31,14 +31,16 @@ struct TrimResult {
   Outputs<double> outputs;
   double residual_norm = 0.0;  // max |residual|
   int iterations = 0;
-  bool converged = false;
-  std::string message;                   // empty when converged, else why not
+  enum class Status { kConverged, kNotConverged, kInvalidCondition };
+  Status status = Status::kNotConverged;
+  std::string reason;                    // empty when converged, else why not
   std::vector<std::string> limit_notes;  // feasibility: controls and power beyond limits (24 note)
+  bool ok() const { return status == Status::kConverged; }
 };
 
 // Solves the trim; `warm_start` (a neighbouring trim) gives the starting point, otherwise a hover
 // estimate with continuation in speed when the direct solve fails. Never throws for physics;
-// check `converged`.
+// check `ok()`.
 TrimResult trim(const VehicleParams& params, const FlightCondition& condition,
                 const Environment& env = {}, const TrimResult* warm_start = nullptr,
                 const TrimOptions& options = {});

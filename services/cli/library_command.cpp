@@ -28,7 +28,7 @@ struct BuildOptions {
 std::string describe(const services::BuildEvent& e) {
   char line[512];
   const char* kind = e.kind == services::BuildEvent::Kind::kTrim ? "trim" : "maneuver";
-  if (!e.ok) {
+  if (!e.ok()) {
     std::snprintf(line, sizeof line, "[%3zu/%3zu] %-8s %-40s FAILED after %.2f s: %s", e.index,
                   e.total, kind, e.name.c_str(), e.report.solve_time, e.reason.c_str());
     return line;
@@ -60,7 +60,7 @@ void run_build(const BuildOptions& o) {
             << definition.trims.size() << " trims, then the maneuvers the rules ask for)\n";
   const auto summary = services::build_library(definition, params, params.name, o.threads,
                                                [&](const services::BuildEvent& e) {
-                                                 if (!o.quiet || !e.ok) {
+                                                 if (!o.quiet || !e.ok()) {
                                                    std::cout << describe(e) << std::endl;
                                                  }
                                                });

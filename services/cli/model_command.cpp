@@ -56,7 +56,7 @@ v::FlightCondition condition_of(const ModelOptions& o) {
 
 v::TrimResult solve_trim(const v::VehicleParams& p, const v::FlightCondition& fc) {
   v::TrimResult t = v::trim(p, fc);
-  if (!t.converged) throw CliError(t.message);
+  if (!t.ok()) throw CliError(t.reason);
   return t;
 }
 
@@ -71,7 +71,7 @@ nlohmann::ordered_json trim_json(const v::TrimResult& t) {
         {"turn_rate", t.condition.turn_rate},
         {"altitude", t.condition.altitude},
         {"sideslip", t.condition.sideslip}}},
-      {"attitude", {{"phi", x.phi}, {"theta", x.theta}, {"psi", x.psi}}},
+      {"attitude", {{"phi", x.attitude.phi}, {"theta", x.attitude.theta}, {"psi", x.attitude.psi}}},
       {"v_body", {x.v_body.x(), x.v_body.y(), x.v_body.z()}},
       {"omega_body", {x.omega_body.x(), x.omega_body.y(), x.omega_body.z()}},
       {"controls",
@@ -111,8 +111,8 @@ void print_trim(const v::VehicleParams& p, const v::TrimResult& t) {
             << t.condition.altitude << " m (Newton: " << t.iterations << " iterations, residual "
             << std::scientific << std::setprecision(1) << t.residual_norm << ")\n"
             << std::fixed << std::setprecision(3);
-  std::cout << "  attitude     phi " << x.phi * kDeg << " deg  theta " << x.theta * kDeg
-            << " deg  psi " << x.psi * kDeg << " deg\n";
+  std::cout << "  attitude     phi " << x.attitude.phi * kDeg << " deg  theta "
+            << x.attitude.theta * kDeg << " deg  psi " << x.attitude.psi * kDeg << " deg\n";
   std::cout << "  controls     A1 " << u.a1 * kDeg << " deg  B1 " << u.b1 * kDeg
             << " deg  theta0_mr " << u.theta0_mr * kDeg << " deg  theta0_tr " << u.theta0_tr * kDeg
             << " deg\n";
@@ -203,8 +203,8 @@ void run_sweep(const ModelOptions& o) {
     nlohmann::ordered_json arr = nlohmann::ordered_json::array();
     for (const auto& t : sweep) {
       nlohmann::ordered_json j = trim_json(t);
-      j["converged"] = t.converged;
-      if (!t.converged) j["message"] = t.message;
+      j["converged"] = t.ok();
+      if (!t.ok()) j["reason"] = t.reason;
       arr.push_back(j);
     }
     std::cout << nlohmann::ordered_json{{"vehicle", p.name}, {"trims", arr}}.dump(2) << '\n';
@@ -215,13 +215,13 @@ void run_sweep(const ModelOptions& o) {
                "lambda0 |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << std::fixed;
   for (const auto& t : sweep) {
-    if (!t.converged) {
+    if (!t.ok()) {
       std::cout << "| " << std::setprecision(1) << t.condition.speed
-                << " | not converged: " << t.message << " |\n";
+                << " | not converged: " << t.reason << " |\n";
       continue;
     }
     std::cout << "| " << std::setprecision(1) << t.condition.speed << std::setprecision(2) << " | "
-              << t.state.theta * kDeg << " | " << t.state.phi * kDeg << " | "
+              << t.state.attitude.theta * kDeg << " | " << t.state.attitude.phi * kDeg << " | "
               << t.controls.a1 * kDeg << " | " << t.controls.b1 * kDeg << " | "
               << t.controls.theta0_mr * kDeg << " | " << t.controls.theta0_tr * kDeg << " | "
               << std::setprecision(1) << t.outputs.power_required / 1e3 << std::setprecision(2)

@@ -196,7 +196,7 @@ void run_plan(const PlanCommandOptions& o) {
   first.sample = false;
   auto sizing = std::make_unique<sm::Smoother>(lib, capacities);
   const sm::PlanStatus& status = sizing->plan(mission, first);
-  if (!status.ok) throw CliError(std::string("plan rejected: ") + status.message());
+  if (!status.ok()) throw CliError(std::string("plan rejected: ") + status.reason.data());
   if (!(options.sample_period > 0.0) || sizing->total_time() / options.sample_period > 5e6) {
     throw CliError("--sample-period too small for a plan of " +
                    std::to_string(sizing->total_time()) + " s");
@@ -205,7 +205,7 @@ void run_plan(const PlanCommandOptions& o) {
       static_cast<std::size_t>(std::ceil(sizing->total_time() / options.sample_period)) + 4;
   sm::Smoother smoother(lib, capacities);
   const sm::PlanStatus& sampled = smoother.plan(mission, options);
-  if (!sampled.ok) throw CliError(std::string("plan rejected: ") + sampled.message());
+  if (!sampled.ok()) throw CliError(std::string("plan rejected: ") + sampled.reason.data());
   if (o.json) {
     std::cout << plan_json(smoother, file, options, lib).dump(1) << '\n';
   } else {

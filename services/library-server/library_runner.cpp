@@ -72,7 +72,6 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
     e.index = i + 1;
     e.total = trim_count;
     e.name = definition.trims[i].name;
-    e.ok = solution.ok();
     e.reason = solution.reason;
     e.report = solution.trim.report;
     if (solution.ok()) {
@@ -118,7 +117,6 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
     e.index = i + 1;
     e.total = specs.size();
     e.name = specs[i].from + "->" + specs[i].to;
-    e.ok = solution.ok;
     e.reason = solution.reason;
     e.report = solution.maneuver.report;
     e.verification = solution.maneuver.verification;

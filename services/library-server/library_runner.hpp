@@ -18,10 +18,10 @@ struct BuildEvent {
   std::size_t index = 0;  // 1-based within its kind
   std::size_t total = 0;
   std::string name;
-  bool ok = false;
-  std::string reason;                          // why not, when !ok
+  std::string reason;                          // why not; empty when the primitive was solved
   library::SolverReport report;                // solve_time filled (wall clock)
   library::ManeuverVerification verification;  // maneuvers
+  bool ok() const { return reason.empty(); }
 };
 
 struct BuildSummary {

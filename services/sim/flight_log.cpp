@@ -13,10 +13,6 @@ namespace {
 
 constexpr int kColumns = 17;
 
-kinematics::Mat3<double> alpha_of(double phi, double theta, double psi) {
-  return kinematics::dcm_from_euler321(kinematics::Euler321<double>{psi, theta, phi});
-}
-
 }  // namespace
 
 FlightLogRow to_log_row(const sim::Truth& truth) {
@@ -24,9 +20,7 @@ FlightLogRow to_log_row(const sim::Truth& truth) {
   row.t = truth.time;
   row.r_ned = truth.state.r_ned;
   row.v_ned = truth.velocity_ned;
-  row.phi = truth.state.phi;
-  row.theta = truth.state.theta;
-  row.psi = truth.state.psi;
+  row.attitude = truth.state.attitude;
   row.omega_body = truth.state.omega_body;
   row.controls = truth.actuators;
   return row;
@@ -38,11 +32,9 @@ sim::Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::
   truth.step = step;
   truth.time = row.t;
   truth.state.r_ned = row.r_ned;
-  truth.state.phi = row.phi;
-  truth.state.theta = row.theta;
-  truth.state.psi = row.psi;
+  truth.state.attitude = row.attitude;
   truth.state.omega_body = row.omega_body;
-  const kinematics::Mat3<double> alpha = alpha_of(row.phi, row.theta, row.psi);
+  const kinematics::Mat3<double> alpha = truth.state.alpha();
   truth.state.v_body = alpha.transpose() * row.v_ned;
   truth.velocity_ned = row.v_ned;
   truth.air_velocity_body = truth.state.v_body;
@@ -72,9 +64,9 @@ void FlightLogWriter::write(const FlightLogRow& r) {
                               r.v_ned.x(),
                               r.v_ned.y(),
                               r.v_ned.z(),
-                              r.phi,
-                              r.theta,
-                              r.psi,
+                              r.attitude.phi,
+                              r.attitude.theta,
+                              r.attitude.psi,
                               r.omega_body.x(),
                               r.omega_body.y(),
                               r.omega_body.z(),
@@ -142,9 +134,7 @@ std::vector<FlightLogRow> read_flight_log(const std::string& path) {
     r.t = v[0];
     r.r_ned = sim::Vec3(v[1], v[2], v[3]);
     r.v_ned = sim::Vec3(v[4], v[5], v[6]);
-    r.phi = v[7];
-    r.theta = v[8];
-    r.psi = v[9];
+    r.attitude = kinematics::Euler321<double>{v[9], v[8], v[7]};
     r.omega_body = sim::Vec3(v[10], v[11], v[12]);
     r.controls = {v[13], v[14], v[15], v[16]};
     if (!rows.empty() && r.t <= rows.back().t) {

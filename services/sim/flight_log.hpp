@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/euler.hpp"
 #include "sim/truth.hpp"
 
 namespace helix::sim_service {
@@ -18,7 +19,7 @@ struct FlightLogRow {
   double t = 0.0;  // s
   sim::Vec3 r_ned = sim::Vec3::Zero();
   sim::Vec3 v_ned = sim::Vec3::Zero();
-  double phi = 0.0, theta = 0.0, psi = 0.0;
+  kinematics::Euler321<double> attitude;  // rad
   sim::Vec3 omega_body = sim::Vec3::Zero();
   vehicle::Controls<double> controls;  // at the rotors (after the actuators)
 };

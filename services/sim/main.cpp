@@ -193,9 +193,9 @@ class SimService {
   void report(const helix::sim::StepOutput& out) {
     helix::HealthState state = helix::HEALTH_STATE_OK;
     std::string reason;
-    if (!out.ok) {
+    if (!out.ok()) {
       state = helix::HEALTH_STATE_ERROR;
-      reason = "integration failed: " + out.error;
+      reason = "integration failed: " + out.reason;
     } else if (out.commands.any_issue()) {
       state = helix::HEALTH_STATE_DEGRADED;
       reason = "command " + helix::sim::describe(out.commands);
@@ -298,8 +298,8 @@ int main(int argc, char** argv) {
     const auto config = helix::sim::load_sim_config(options.config);
     helix::vehicle::Environment env = config.environment;
     const auto trim = helix::vehicle::trim(params, options.condition, env);
-    if (!trim.converged) {
-      throw std::invalid_argument("initial trim refused: " + trim.message);
+    if (!trim.ok()) {
+      throw std::invalid_argument("initial trim refused: " + trim.reason);
     }
     SimService service(options, params, config, trim);
     return service.run();

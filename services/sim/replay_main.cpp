@@ -90,8 +90,9 @@ class Replay {
     gnss_writer_.write(
         hc::to_idl(helix::sim::GnssSample{0, t, true, truth.state.r_ned, truth.velocity_ned}, id,
                    seq_, helix::sim::GnssConfig{}, helix::GeodeticPoint{}));
-    heading_writer_.write(hc::to_idl(helix::sim::HeadingSample{0, t, true, truth.state.psi}, id,
-                                     seq_, helix::sim::HeadingConfig{}));
+    heading_writer_.write(
+        hc::to_idl(helix::sim::HeadingSample{0, t, true, truth.state.attitude.psi}, id, seq_,
+                   helix::sim::HeadingConfig{}));
     air_data_writer_.write(
         hc::to_idl(helix::sim::AirDataSample{0, t, true, truth.airspeed, -truth.state.r_ned.z()},
                    id, seq_, 0.0));

@@ -20,7 +20,7 @@ constexpr double kIsaSeaLevelPressure = 101325.0;  // Pa
 constexpr double kIsaPressureExponent = 5.255876;  // g / (R L)
 
 kinematics::Mat3<double> alpha_of(const vehicle::State<double>& s) {
-  return kinematics::dcm_from_euler321(kinematics::Euler321<double>{s.psi, s.theta, s.phi});
+  return kinematics::dcm_from_euler321(s.attitude);
 }
 
 template <class Sample>
@@ -68,7 +68,7 @@ helix::VehicleState to_idl(const sim::Truth& truth, const std::string& vehicle_i
   out.v_ned(to_idl(truth.velocity_ned));
   out.v_body(to_idl(s.v_body));
   out.omega_body(to_idl(s.omega_body));
-  out.attitude(to_idl(kinematics::Euler321<double>{s.psi, s.theta, s.phi}));
+  out.attitude(to_idl(s.attitude));
   Eigen::Quaterniond q(alpha_of(s));
   q.normalize();
   if (q.w() < 0.0) {

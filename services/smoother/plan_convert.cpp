@@ -105,8 +105,8 @@ helix::PlannedTrajectory rejection(const helix::PathRequest& r, const std::strin
 
 helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother::Smoother& s,
                                      const library::MotionLibrary& lib, double compute_time) {
-  if (!s.status().ok) {
-    auto out = rejection(r, s.status().message());
+  if (!s.status().ok()) {
+    auto out = rejection(r, s.status().reason.data());
     out.library_id(lib.library_id);
     out.library_revision(lib.revision);
     out.compute_time(compute_time);

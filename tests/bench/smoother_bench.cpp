@@ -115,7 +115,7 @@ void BM_PlanPerWaypoint(benchmark::State& state) {
       const Mission mission = m.mission();
       const long before = helix::test::allocation_count();
       bool ok = false;
-      const double t_plan = time_ns([&] { ok = smoother.plan(mission, options).ok; }, 5);
+      const double t_plan = time_ns([&] { ok = smoother.plan(mission, options).ok(); }, 5);
       allocations += helix::test::allocation_count() - before;
       FilletResult fillet;
       const double t_fillet = time_ns(
@@ -164,7 +164,7 @@ void BM_PlanReferenceMissionSampled(benchmark::State& state) {
   const long before = helix::test::allocation_count();
   for (auto _ : state) {
     const PlanStatus& status = smoother.plan(mission, options);
-    benchmark::DoNotOptimize(status.ok);
+    benchmark::DoNotOptimize(status.ok());
   }
   state.counters["allocations"] = static_cast<double>(helix::test::allocation_count() - before);
   state.counters["samples"] = static_cast<double>(smoother.samples().size());

@@ -56,9 +56,9 @@ void BM_EvaluateJet(benchmark::State& st) {
   x.v_body = x0.v_body.cast<Jet>();
   x.omega_body = x0.omega_body.cast<Jet>();
   for (int i = 0; i < 3 && i < N; ++i) x.v_body(i).v(i) = 1.0;
-  x.phi = Jet(x0.phi);
-  x.theta = Jet(x0.theta);
-  x.psi = Jet(x0.psi);
+  x.attitude.phi = Jet(x0.attitude.phi);
+  x.attitude.theta = Jet(x0.attitude.theta);
+  x.attitude.psi = Jet(x0.attitude.psi);
   x.r_ned = x0.r_ned.cast<Jet>();
   const Controls<double>& u0 = cruise().controls;
   Controls<Jet> u{Jet(u0.a1), Jet(u0.b1), Jet(u0.theta0_mr), Jet(u0.theta0_tr)};

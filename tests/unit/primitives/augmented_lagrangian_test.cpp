@@ -58,7 +58,7 @@ TEST(AugmentedLagrangian, EqualityMeetsTheClosedForm) {
   o.constraint_tolerance = 1e-10;
   o.optimality_tolerance = 1e-8;
   const AlResult r = al.solve(o, dense());
-  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_NEAR(x, 1.0, 1e-8);
   EXPECT_NEAR(y, 0.0, 1e-8);
   EXPECT_LE(r.optimality, 1e-8);

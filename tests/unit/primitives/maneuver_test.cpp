@@ -53,9 +53,7 @@ double model_load_factor(const library::ManeuverSample& m) {
   vehicle::State<double> x;
   x.v_body = m.v_body;
   x.omega_body = m.omega_body;
-  x.phi = m.attitude.phi;
-  x.theta = m.attitude.theta;
-  x.psi = m.attitude.psi;
+  x.attitude = m.attitude;
   x.r_ned = m.r_local;  // the test trims are at sea level: the maneuver starts at r = 0
   vehicle::Outputs<double> out;
   vehicle::evaluate(lynx(), x, m.controls, vehicle::Environment{}, &out);
@@ -90,7 +88,7 @@ TEST(Maneuver, LevelToTurnConvergesWithNullTrackChange) {
               m.verification.speed_error, m.verification.attitude_error,
               m.verification.body_rate_error, m.verification.track_error,
               m.verification.position_error);
-  ASSERT_TRUE(s.levels.back().al.converged) << s.reason;
+  ASSERT_TRUE(s.levels.back().al.ok()) << s.reason;
   EXPECT_LT(m.report.constraint_violation, 1e-6);
   // Delta chi = 0: alpha(Delta t) = alpha_Tj (29-30) with the end attitude of the samples.
   // AL equality on the end heading: |c| <= 1e-6 in units of its 0.1 rad scale.
@@ -125,8 +123,8 @@ TEST(Maneuver, ActiveLoadFactorLimitHoldsOnTheSamples) {
   ManeuverOptions o = coarse();
   o.n_max = 1.25;
   const ManeuverSolution limited = solve_maneuver(lynx(), level30(), level20, o);
-  ASSERT_TRUE(free.levels.back().al.converged) << free.reason;
-  ASSERT_TRUE(limited.levels.back().al.converged) << limited.reason;
+  ASSERT_TRUE(free.levels.back().al.ok()) << free.reason;
+  ASSERT_TRUE(limited.levels.back().al.ok()) << limited.reason;
   double peak_free = 0.0, peak_limited = 0.0;
   for (const library::ManeuverSample& m : free.maneuver.samples)
     peak_free = std::max(peak_free, model_load_factor(m));
@@ -195,7 +193,7 @@ TEST(Maneuver, FreeTrackChangeIsConsistentWithTheEndAttitude) {
   ManeuverOptions o = coarse();
   o.zero_track_change = false;
   const ManeuverSolution s = solve_maneuver(lynx(), level30(), turn30(), o);
-  ASSERT_TRUE(s.levels.back().al.converged) << s.reason;
+  ASSERT_TRUE(s.levels.back().al.ok()) << s.reason;
   EXPECT_GT(std::abs(s.maneuver.delta_chi), 1e-3);
   const kinematics::Mat3<double> alpha_end =
       kinematics::dcm_from_euler321(s.maneuver.samples.back().attitude);

@@ -19,15 +19,7 @@ namespace {
 using test::lynx;
 using test::request;
 
-StateVec state_of_trim(const library::Trim& t) {
-  vehicle::State<double> x;
-  x.v_body = t.v_body;
-  x.omega_body = t.omega_body;
-  x.phi = t.attitude.phi;
-  x.theta = t.attitude.theta;
-  x.psi = t.attitude.psi;
-  return pack(x, t.controls);
-}
+StateVec state_of_trim(const library::Trim& t) { return pack(t.state(0.0), t.controls); }
 
 // An element between the 30 m/s level trim and the 0.2 rad/s turn, with rates and Delta t off
 // any solution, in scaled variables (scales 0.5 / 0.2 / 3 s).

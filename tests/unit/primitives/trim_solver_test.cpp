@@ -18,21 +18,15 @@ using test::request;
 
 // The model's derivative at the trim: body accelerations zero, Euler rates (0, 0, turn rate).
 void expect_equilibrium(const library::Trim& t, double turn_rate) {
-  vehicle::State<double> x;
-  x.v_body = t.v_body;
-  x.omega_body = t.omega_body;
-  x.phi = t.attitude.phi;
-  x.theta = t.attitude.theta;
-  x.psi = t.attitude.psi;
-  x.r_ned = kinematics::Vec3<double>(0, 0, -t.condition.altitude);
+  const vehicle::State<double> x = t.state(t.condition.altitude);
   const vehicle::Derivative<double> d =
       vehicle::evaluate(lynx(), x, t.controls, vehicle::Environment{},
                         static_cast<vehicle::Outputs<double>*>(nullptr));
   EXPECT_LT(d.v_body_dot.cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT(d.omega_body_dot.cwiseAbs().maxCoeff(), 1e-8);
-  EXPECT_NEAR(d.phi_dot, 0.0, 1e-8);
-  EXPECT_NEAR(d.theta_dot, 0.0, 1e-8);
-  EXPECT_NEAR(d.psi_dot, turn_rate, 1e-8);
+  EXPECT_NEAR(d.attitude_dot.phi, 0.0, 1e-8);
+  EXPECT_NEAR(d.attitude_dot.theta, 0.0, 1e-8);
+  EXPECT_NEAR(d.attitude_dot.psi, turn_rate, 1e-8);
   // Inertial velocity flying North at the asked speed and climb rate (24c).
   EXPECT_NEAR(d.r_ned_dot.norm(), t.condition.speed, 1e-8);
   EXPECT_NEAR(-d.r_ned_dot.z(), t.condition.climb_rate, 1e-8);
@@ -57,9 +51,9 @@ TEST_P(SquareTrim, IsAnEquilibriumAndMatchesNewton) {
 
   const vehicle::TrimResult n =
       vehicle::trim(lynx(), vehicle::FlightCondition{c.speed, c.climb, c.turn, 0.0, 0.0});
-  ASSERT_TRUE(n.converged) << n.message;
-  EXPECT_NEAR(s.trim.attitude.theta, n.state.theta, 1e-6);
-  EXPECT_NEAR(s.trim.attitude.phi, n.state.phi, 1e-6);
+  ASSERT_TRUE(n.ok()) << n.reason;
+  EXPECT_NEAR(s.trim.attitude.theta, n.state.attitude.theta, 1e-6);
+  EXPECT_NEAR(s.trim.attitude.phi, n.state.attitude.phi, 1e-6);
   EXPECT_NEAR(s.trim.controls.a1, n.controls.a1, 1e-6);
   EXPECT_NEAR(s.trim.controls.b1, n.controls.b1, 1e-6);
   EXPECT_NEAR(s.trim.controls.theta0_mr, n.controls.theta0_mr, 1e-6);

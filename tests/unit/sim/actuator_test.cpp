@@ -126,7 +126,7 @@ TEST(Actuators, SimulatorSurvivesGarbageCommands) {
     if (k % 3 == 0) u.b1 = nan;
     if (k % 5 == 0) u.theta0_mr = 10.0;
     const StepOutput& out = sim.step(u);
-    EXPECT_TRUE(out.ok) << out.error;
+    EXPECT_TRUE(out.ok()) << out.reason;
   }
   EXPECT_EQ(sim.output().commands.non_finite, 17u);
   EXPECT_EQ(sim.output().commands.clamped, 10u);

@@ -28,7 +28,7 @@ std::vector<double> record(Simulator& sim) {
     vehicle::Controls<double> u = trim.controls;
     u.b1 += 0.003 * std::sin(2.0 * sim.time());
     const StepOutput& out = sim.step(u);
-    EXPECT_TRUE(out.ok) << out.error;
+    EXPECT_TRUE(out.ok()) << out.reason;
     const StateVector x = pack(out.truth.state);
     trace.insert(trace.end(), x.begin(), x.end());
     trace.push_back(out.sensors.imu.angular_rate_body.x());

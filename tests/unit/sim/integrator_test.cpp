@@ -41,7 +41,7 @@ std::vector<StateVector> fly(IntegratorMethod method, int rk4_substeps, double r
   std::vector<StateVector> history;
   for (int k = 0; k < 200; ++k) {
     const StepOutput& out = sim.step(doublet(trim.controls, sim.time()));
-    EXPECT_TRUE(out.ok) << out.error;
+    EXPECT_TRUE(out.ok()) << out.reason;
     history.push_back(pack(out.truth.state));
   }
   return history;

@@ -19,7 +19,7 @@ Truth constant_truth(std::uint64_t k) {
   t.step = k;
   t.time = k * kStep;
   t.state.omega_body = Vec3(0.01, -0.02, 0.03);
-  t.state.psi = 0.5;
+  t.state.attitude.psi = 0.5;
   t.state.r_ned = Vec3(100.0, -50.0, -120.0);
   t.velocity_ned = Vec3(20.0, 1.0, -0.5);
   t.specific_force_body = Vec3(0.3, -0.1, -9.8);
@@ -87,7 +87,7 @@ TEST(Sensors, LongRunStatisticsMatchTheConfiguration) {
     }
     if (f.heading.valid) {
       ++heading_count;
-      heading.values.push_back(f.heading.heading - t.state.psi);
+      heading.values.push_back(f.heading.heading - t.state.attitude.psi);
     }
     if (f.air_data.valid) {
       ++air_count;

@@ -24,7 +24,7 @@ struct Drift {
 // (Galilean invariance) and the path the trim's helix carried along by the wind.
 Drift fly_trim(const vehicle::TrimResult& trim, IntegratorMethod method, double seconds,
                const Vec3& wind = Vec3::Zero()) {
-  EXPECT_TRUE(trim.converged) << trim.message;
+  EXPECT_TRUE(trim.ok()) << trim.reason;
   SimConfig config = ideal_config();
   config.integrator.method = method;
   config.wind_ned = wind;
@@ -33,19 +33,16 @@ Drift fly_trim(const vehicle::TrimResult& trim, IntegratorMethod method, double 
   const double speed = trim.condition.speed;
   const double omega_t = trim.condition.turn_rate;
   // The trim's velocity in NED at t = 0 and its horizontal part (eq 19).
-  const Vec3 v0 = kinematics::dcm_from_euler321(kinematics::Euler321<double>{
-                      trim.state.psi, trim.state.theta, trim.state.phi}) *
-                  trim.state.v_body;
+  const Vec3 v0 = trim.state.alpha() * trim.state.v_body;
   const double chi0 = std::atan2(v0.y(), v0.x());
   const double v_h = std::hypot(v0.x(), v0.y());
   Drift d;
   const int steps = static_cast<int>(std::lround(seconds * config.control_rate_hz));
   for (int k = 0; k < steps; ++k) {
     const StepOutput& out = sim.step(trim.controls);
-    EXPECT_TRUE(out.ok) << out.error;
+    EXPECT_TRUE(out.ok()) << out.reason;
     const Truth& t = out.truth;
-    const kinematics::Mat3<double> alpha = kinematics::dcm_from_euler321(
-        kinematics::Euler321<double>{t.state.psi, t.state.theta, t.state.phi});
+    const kinematics::Mat3<double> alpha = t.state.alpha();
     d.speed = std::max(d.speed, std::abs(t.airspeed - speed));
     d.climb = std::max(d.climb, std::abs(-(t.velocity_ned - wind).z() - trim.condition.climb_rate));
     d.turn_rate = std::max(d.turn_rate, std::abs((alpha * t.state.omega_body).z() - omega_t));

@@ -18,8 +18,7 @@ void check_specific_force(const vehicle::TrimResult& trim) {
   Simulator sim(test::lynx(), ideal_config());
   sim.reset(trim.state, trim.controls);
   const Truth& t = sim.step(trim.controls).truth;
-  const kinematics::Mat3<double> alpha = kinematics::dcm_from_euler321(
-      kinematics::Euler321<double>{t.state.psi, t.state.theta, t.state.phi});
+  const kinematics::Mat3<double> alpha = t.state.alpha();
   const Vec3 g_body = alpha.transpose() * Vec3(0.0, 0.0, vehicle::kStandardGravity);
   const Vec3 expected = t.state.omega_body.cross(t.state.v_body) - g_body;
   EXPECT_LT((t.specific_force_body - expected).norm(), 1e-8);
@@ -42,25 +41,25 @@ TEST(Truth, LeavingTheDomainStopsTheRunWithAReason) {
   Simulator sim(test::lynx(), ideal_config());
   const vehicle::TrimResult& trim = test::level_trim();
   vehicle::State<double> steep = trim.state;
-  steep.theta = 1.49;
+  steep.attitude.theta = 1.49;
   steep.omega_body = Vec3(0.0, 2.0, 0.0);
   sim.reset(steep, trim.controls);
   bool stopped = false;
-  for (int k = 0; k < 10 && !stopped; ++k) stopped = !sim.step(trim.controls).ok;
+  for (int k = 0; k < 10 && !stopped; ++k) stopped = !sim.step(trim.controls).ok();
   ASSERT_TRUE(stopped);
-  EXPECT_NE(sim.output().error.find("pitch"), std::string::npos) << sim.output().error;
+  EXPECT_NE(sim.output().reason.find("pitch"), std::string::npos) << sim.output().reason;
   const std::uint64_t k = sim.step_index();
-  EXPECT_FALSE(sim.step(trim.controls).ok);
+  EXPECT_FALSE(sim.step(trim.controls).ok());
   EXPECT_EQ(sim.step_index(), k);
 
   vehicle::State<double> broken = trim.state;
   broken.v_body.x() = std::numeric_limits<double>::quiet_NaN();
   sim.reset(broken, trim.controls);
-  EXPECT_FALSE(sim.step(trim.controls).ok);
-  EXPECT_NE(sim.output().error.find("cvode"), std::string::npos) << sim.output().error;
+  EXPECT_FALSE(sim.step(trim.controls).ok());
+  EXPECT_NE(sim.output().reason.find("cvode"), std::string::npos) << sim.output().reason;
 
   sim.reset(trim.state, trim.controls);
-  EXPECT_TRUE(sim.step(trim.controls).ok);
+  EXPECT_TRUE(sim.step(trim.controls).ok());
 }
 
 }  // namespace

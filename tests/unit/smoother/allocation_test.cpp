@@ -25,12 +25,12 @@ TEST(SmootherAllocations, PlanAllocatesNothing) {
                             PlanningMode::kCosineInterpolation}) {
     PlanOptions options;
     options.mode = mode;
-    planned += smoother.plan(reference.mission(), options).ok;
+    planned += smoother.plan(reference.mission(), options).ok();
   }
   for (const RandomMission& m : missions) {
     PlanOptions options;
     options.strategy = planned % 2 ? Strategy::kMinimumDeviation : Strategy::kMinimumTime;
-    planned += smoother.plan(m.mission(), options).ok;
+    planned += smoother.plan(m.mission(), options).ok();
   }
   smoother.plan(bad_mission);
   const long after = helix::test::allocation_count();

@@ -20,7 +20,7 @@ TEST(MissionFile, ReferenceMissionLoadsAndPlans) {
   EXPECT_EQ(file.final_speed, 20.0);
   EXPECT_EQ(file.options.mode, PlanningMode::kCompatibilized);
   Smoother smoother(kinematic_library(true));
-  EXPECT_TRUE(smoother.plan(file.mission(), file.options).ok) << smoother.status().message();
+  EXPECT_TRUE(smoother.plan(file.mission(), file.options).ok()) << smoother.status().reason.data();
 }
 
 void expect_error(const std::string& yaml, const std::string& words) {

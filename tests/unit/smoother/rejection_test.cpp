@@ -24,9 +24,10 @@ void expect_rejected(Smoother& smoother, const Case& c, PlanError error, const s
   m.speeds = c.speeds;
   m.initial_speed = c.initial_speed;
   const PlanStatus& status = smoother.plan(m, options);
-  EXPECT_FALSE(status.ok);
-  EXPECT_EQ(status.error, error) << status.message();
-  EXPECT_NE(std::string(status.message()).find(words), std::string::npos) << status.message();
+  EXPECT_FALSE(status.ok());
+  EXPECT_EQ(status.error, error) << status.reason.data();
+  EXPECT_NE(std::string(status.reason.data()).find(words), std::string::npos)
+      << status.reason.data();
   EXPECT_TRUE(smoother.primitives().empty());
   EXPECT_TRUE(smoother.samples().empty());
 }
@@ -104,7 +105,7 @@ TEST(SmootherRejects, CapacitiesExceeded) {
   m.speeds = four.speeds;
   PlanOptions no_samples;
   no_samples.sample = false;
-  EXPECT_TRUE(few_samples.plan(m, no_samples).ok);
+  EXPECT_TRUE(few_samples.plan(m, no_samples).ok());
 }
 
 }  // namespace

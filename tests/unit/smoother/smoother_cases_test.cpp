@@ -25,7 +25,7 @@ TEST(SmootherCases, ReferenceMissionCompatibilized) {
   const auto& lib = kinematic_library(true);
   Smoother smoother(lib);
   const PlanStatus& status = smoother.plan(mission);
-  ASSERT_TRUE(status.ok) << status.message();
+  ASSERT_TRUE(status.ok()) << status.reason.data();
   const Closure c = check_plan(smoother, mission, lib);
   EXPECT_LT(c.position, 1e-3);
   EXPECT_LT(c.segment, 1e-3);
@@ -79,7 +79,7 @@ TEST(SmootherCases, ReferenceMissionBaselines) {
     options.mode = mode;
     options.cosine_support = 2.0;
     const PlanStatus& status = smoother.plan(mission, options);
-    ASSERT_TRUE(status.ok) << to_string(mode) << ": " << status.message();
+    ASSERT_TRUE(status.ok()) << to_string(mode) << ": " << status.reason.data();
     for (const auto& p : smoother.primitives()) EXPECT_EQ(p.kind, PrimitiveKind::kTrim);
     const Closure c = check_plan(smoother, mission, lib);
     EXPECT_LT(c.position, 1e-3) << to_string(mode);
@@ -109,8 +109,8 @@ TEST(SmootherCases, ReferenceMissionBaselines) {
   options.mode = PlanningMode::kCosineInterpolation;
   options.cosine_support = 100.0;
   const PlanStatus& status = smoother.plan(mission, options);
-  EXPECT_FALSE(status.ok);
-  EXPECT_NE(std::string(status.message()).find("cosine support"), std::string::npos);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(std::string(status.reason.data()).find("cosine support"), std::string::npos);
 }
 
 TEST(SmootherCases, StrategiesPickDifferentTurns) {
@@ -127,9 +127,9 @@ TEST(SmootherCases, StrategiesPickDifferentTurns) {
   Smoother time_smoother(lib);
   Smoother deviation_smoother(lib);
   PlanOptions options;
-  ASSERT_TRUE(time_smoother.plan(mission, options).ok);
+  ASSERT_TRUE(time_smoother.plan(mission, options).ok());
   options.strategy = Strategy::kMinimumDeviation;
-  ASSERT_TRUE(deviation_smoother.plan(mission, options).ok);
+  ASSERT_TRUE(deviation_smoother.plan(mission, options).ok());
   const WaypointDecision& t = time_smoother.decisions()[1];
   const WaypointDecision& d = deviation_smoother.decisions()[1];
   EXPECT_NE(t.turn_trim, d.turn_trim);
@@ -161,7 +161,7 @@ TEST(SmootherCases, CloseWayPointsTurnTheOtherWay) {
   mission.speeds = speeds;
   Smoother smoother(lib);
   const PlanStatus& status = smoother.plan(mission);
-  ASSERT_TRUE(status.ok) << status.message();
+  ASSERT_TRUE(status.ok()) << status.reason.data();
   const WaypointDecision& d = smoother.decisions()[1];
   EXPECT_EQ(d.why, Why::kOppositeTurn);
   EXPECT_NEAR(d.delta_chi_flown, a - kinematics::kTwoPi, 1e-12);
@@ -182,7 +182,7 @@ TEST(SmootherCases, ShortClimbingSegmentUsesTheSpiral) {
   mission.speeds = speeds;
   Smoother smoother(lib);
   const PlanStatus& status = smoother.plan(mission);
-  ASSERT_TRUE(status.ok) << status.message();
+  ASSERT_TRUE(status.ok()) << status.reason.data();
   const WaypointDecision& d = smoother.decisions()[1];
   EXPECT_EQ(d.action, Action::kSpiral);
   EXPECT_EQ(d.why, Why::kSegmentTooShort);
@@ -212,7 +212,7 @@ TEST(SmootherCases, HoverAtBothEndsAndCollinearWayPoints) {
   mission.hover_time = 5.0;
   Smoother smoother(lib);
   const PlanStatus& status = smoother.plan(mission);
-  ASSERT_TRUE(status.ok) << status.message();
+  ASSERT_TRUE(status.ok()) << status.reason.data();
   const auto prims = smoother.primitives();
   EXPECT_EQ(prims.front().role, Role::kHover);
   EXPECT_EQ(prims.front().trim->speed(), 0.0);

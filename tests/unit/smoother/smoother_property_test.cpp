@@ -34,11 +34,11 @@ TEST(SmootherProperty, RandomMissionsCloseOnTheSegments) {
     options.sample_period = 0.05;
     const Mission mission = rm.mission();
     const PlanStatus& status = smoother.plan(mission, options);
-    if (!status.ok) {
+    if (!status.ok()) {
       ++rejections[status.error];
       EXPECT_TRUE(status.error == PlanError::kTooClose ||
                   status.error == PlanError::kAltitudeUnreachable)
-          << "mission " << i << ": " << status.message();
+          << "mission " << i << ": " << status.reason.data();
       EXPECT_NE(status.reason[0], '\0');
       continue;
     }

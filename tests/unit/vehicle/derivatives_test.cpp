@@ -22,16 +22,16 @@ Eigen::Matrix<T, kOut, 1> model(const VehicleParams& p, const Eigen::Matrix<T, k
   State<T> x;
   x.v_body = z.template segment<3>(0);
   x.omega_body = z.template segment<3>(3);
-  x.phi = z(6);
-  x.theta = z(7);
-  x.psi = z(8);
+  x.attitude.phi = z(6);
+  x.attitude.theta = z(7);
+  x.attitude.psi = z(8);
   x.r_ned = z.template segment<3>(9);
   Controls<T> u{z(12), z(13), z(14), z(15)};
   Outputs<T> o;
   const Derivative<T> d = evaluate(p, x, u, Environment{}, &o);
   Eigen::Matrix<T, kOut, 1> f;
-  f << d.v_body_dot, d.omega_body_dot, d.phi_dot, d.theta_dot, d.psi_dot, d.r_ned_dot, o.lambda0_mr,
-      o.thrust_mr, o.power_required, o.beta1c, o.load_factor;
+  f << d.v_body_dot, d.omega_body_dot, d.attitude_dot.phi, d.attitude_dot.theta, d.attitude_dot.psi,
+      d.r_ned_dot, o.lambda0_mr, o.thrust_mr, o.power_required, o.beta1c, o.load_factor;
   return f;
 }
 

@@ -19,7 +19,7 @@ Eigen::Matrix<double, 8, 1> rates(const VehicleParams& p, const State<double>& x
   const Derivative<double> d =
       evaluate(p, x, u, Environment{}, static_cast<Outputs<double>*>(nullptr));
   Eigen::Matrix<double, 8, 1> f;
-  f << d.v_body_dot, d.omega_body_dot, d.phi_dot, d.theta_dot;
+  f << d.v_body_dot, d.omega_body_dot, d.attitude_dot.phi, d.attitude_dot.theta;
   return f;
 }
 
@@ -29,9 +29,9 @@ void perturb_state(State<double>& x, int i, double h) {
   else if (i < 6)
     x.omega_body(i - 3) += h;
   else if (i == 6)
-    x.phi += h;
+    x.attitude.phi += h;
   else
-    x.theta += h;
+    x.attitude.theta += h;
 }
 
 void perturb_control(Controls<double>& u, int i, double h) {
@@ -68,11 +68,11 @@ void check_against_fd(const VehicleParams& p, const TrimResult& t) {
 TEST(Linearize, MatricesEqualFiniteDifferences) {
   for (double v : {0.0, 20.0, 40.0, 70.0}) {
     const TrimResult t = trim(test::lynx(), FlightCondition{v, 0.0, 0.0, 0.0, 0.0});
-    ASSERT_TRUE(t.converged);
+    ASSERT_TRUE(t.ok());
     check_against_fd(test::lynx(), t);
   }
   const TrimResult turn = trim(test::lynx(), FlightCondition{30.0, 3.0, 0.2, 500.0, 0.0});
-  ASSERT_TRUE(turn.converged);
+  ASSERT_TRUE(turn.ok());
   check_against_fd(test::lynx(), turn);
 }
 
@@ -163,8 +163,8 @@ TEST(Linearize, LynxHoverMatchesThePublishedLinearModel) {
   const LinearModel lm = linearize(p, t);
   // Trim attitude implied by the gravity terms: w_dot/theta = -g sin(theta), w_dot/phi =
   // -g cos(theta) sin(phi) (ft/s^2): theta = 3.4 deg, phi = -3.1 deg.
-  EXPECT_NEAR(t.state.theta, std::asin(-ref(7, 0) / 32.174), 0.5 * M_PI / 180);
-  EXPECT_NEAR(t.state.phi, std::asin(-ref(7, 1) / 32.174), 0.5 * M_PI / 180);
+  EXPECT_NEAR(t.state.attitude.theta, std::asin(-ref(7, 0) / 32.174), 0.5 * M_PI / 180);
+  EXPECT_NEAR(t.state.attitude.phi, std::asin(-ref(7, 1) / 32.174), 0.5 * M_PI / 180);
   // Rotor damping and cross-coupling derivatives (ours: rows/cols u v w p q r phi theta).
   EXPECT_NEAR(lm.a(3, 3), ref(2, 2), 0.15 * std::abs(ref(2, 2)));           // L_p
   EXPECT_NEAR(lm.a(3, 4), ref(2, 3), 0.15 * std::abs(ref(2, 3)));           // L_q

@@ -20,7 +20,7 @@ using V3 = Eigen::Vector3d;
 TEST(Model, HoverTrimMatchesMomentumTheory) {
   const VehicleParams& p = test::lynx();
   const TrimResult t = trim(p, FlightCondition{});
-  ASSERT_TRUE(t.converged) << t.message;
+  ASSERT_TRUE(t.ok()) << t.reason;
   const MainRotorParams& m = p.main_rotor;
   const double rho = 1.225;
   const double area = M_PI * m.radius * m.radius;
@@ -186,7 +186,7 @@ bool all_finite(const Derivative<T>& d, const Outputs<T>& o) {
   for (int i = 0; i < 3; ++i) {
     ok = ok && fin(d.v_body_dot(i)) && fin(d.omega_body_dot(i)) && fin(d.r_ned_dot(i));
   }
-  ok = ok && fin(d.phi_dot) && fin(d.theta_dot) && fin(d.psi_dot);
+  ok = ok && fin(d.attitude_dot.phi) && fin(d.attitude_dot.theta) && fin(d.attitude_dot.psi);
   ok = ok && fin(o.load_factor) && fin(o.power_required) && fin(o.lambda0_mr) && fin(o.beta1c) &&
        fin(o.sideslip) && fin(o.incidence) && fin(o.advance_ratio);
   return ok;
@@ -206,8 +206,8 @@ TEST(Model, FiniteOverTheEnvelope) {
             const double vh = std::sqrt(std::max(speed * speed - climb * climb, 0.0));
             x.v_body = Eigen::Matrix<Jet, 3, 1>(Jet(vh), Jet(0.0), Jet(-climb));
             x.omega_body = Eigen::Matrix<Jet, 3, 1>(Jet(0.0), Jet(0.0), Jet(turn));
-            x.theta = Jet(-0.05);
-            x.phi = Jet(turn * 0.5);
+            x.attitude.theta = Jet(-0.05);
+            x.attitude.phi = Jet(turn * 0.5);
             x.r_ned.z() = Jet(-500.0);
             Controls<Jet> u;
             const auto& lim = p->limits;
