@@ -37,15 +37,11 @@ TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& 
   if (spec.condition.speed < 0.0) {
     f.fail(at + ".speed", "must be >= 0 m/s");
   }
-  if (node["climb_rate"]) {
-    spec.condition.climb_rate = f.number(node["climb_rate"], at + ".climb_rate");
-  }
+  f.optional(node, at, "climb_rate", &spec.condition.climb_rate);
   if (std::abs(spec.condition.climb_rate) > spec.condition.speed && spec.condition.speed > 0.0) {
     f.fail(at + ".climb_rate", "|climb_rate| must not exceed speed");
   }
-  if (node["altitude"]) {
-    spec.condition.altitude = f.number(node["altitude"], at + ".altitude");
-  }
+  f.optional(node, at, "altitude", &spec.condition.altitude);
   if (node["turn_rate"]) {
     const auto text = node["turn_rate"].as<std::string>();
     if (text == "fastest_right") {
@@ -106,27 +102,17 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
     vehicle = std::filesystem::path(base_dir) / vehicle;
   }
   def.vehicle_file = vehicle.lexically_normal().string();
-  if (root["n_max"]) {
-    def.n_max = f.number(root["n_max"], "n_max");
-  }
+  f.optional(root, "", "n_max", &def.n_max);
   if (def.n_max <= 1.0) {
     f.fail("n_max", "must be > 1");
   }
-  if (root["turn_n_max"]) {
-    def.turn_n_max = f.number(root["turn_n_max"], "turn_n_max");
-  }
+  f.optional(root, "", "turn_n_max", &def.turn_n_max);
   if (def.turn_n_max <= 1.0 || def.turn_n_max > def.n_max) {
     f.fail("turn_n_max", "must be in (1, n_max]");
   }
-  if (root["zero_track_change"]) {
-    def.zero_track_change = f.boolean(root["zero_track_change"], "zero_track_change");
-  }
-  if (root["zero_lateral_change"]) {
-    def.zero_lateral_change = f.boolean(root["zero_lateral_change"], "zero_lateral_change");
-  }
-  if (root["zero_altitude_change"]) {
-    def.zero_altitude_change = f.boolean(root["zero_altitude_change"], "zero_altitude_change");
-  }
+  f.optional(root, "", "zero_track_change", &def.zero_track_change);
+  f.optional(root, "", "zero_lateral_change", &def.zero_lateral_change);
+  f.optional(root, "", "zero_altitude_change", &def.zero_altitude_change);
   if (!root["trims"] || !root["trims"].IsSequence() || root["trims"].size() == 0) {
     f.fail("trims", "missing or empty");
   }

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace helix::config {
 
@@ -92,6 +93,21 @@ class YamlFields {
   // true or false: "expected true or false".
   bool boolean(const YAML::Node& node, const std::string& field) const {
     return as<bool>(node, field, "expected true or false");
+  }
+
+  // parent[key], when present, into *out: a finite number() for a double, a boolean() for a
+  // bool; *out is left as it is when the key is absent.
+  template <class T>
+  void optional(const YAML::Node& parent, const std::string& path, std::string_view key,
+                T* out) const {
+    static_assert(std::is_same_v<T, double> || std::is_same_v<T, bool>);
+    const YAML::Node node = parent[std::string(key)];
+    if (!node) return;
+    if constexpr (std::is_same_v<T, bool>) {
+      *out = boolean(node, join(path, key));
+    } else {
+      *out = number(node, join(path, key));
+    }
   }
 
  private:

@@ -77,6 +77,24 @@ TEST(YamlFields, ConversionsAndBooleans) {
             "s.yaml: hover_start: expected true or false");
 }
 
+TEST(YamlFields, OptionalFieldsKeepTheirDefaultWhenAbsent) {
+  const Fields f("d.yaml");
+  const YAML::Node root = YAML::Load("{n_max: 2.5, hover: true, bad: x}");
+  double n_max = 1.5;
+  double turn_n_max = 1.2;
+  bool hover = false;
+  f.optional(root, "", "n_max", &n_max);
+  f.optional(root, "", "turn_n_max", &turn_n_max);
+  f.optional(root, "", "hover", &hover);
+  EXPECT_EQ(n_max, 2.5);
+  EXPECT_EQ(turn_n_max, 1.2);
+  EXPECT_TRUE(hover);
+  EXPECT_EQ(error_of([&] { f.optional(root, "trims[0]", "bad", &n_max); }),
+            "d.yaml: trims[0].bad: expected a number, got 'x'");
+  EXPECT_EQ(error_of([&] { f.optional(root, "", "bad", &hover); }),
+            "d.yaml: bad: expected true or false");
+}
+
 TEST(YamlFields, ParseAndReadFile) {
   const Fields f("bad.yaml");
   EXPECT_EQ(f.parse("a: 1", "not valid YAML")["a"].as<int>(), 1);
