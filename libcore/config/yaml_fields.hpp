@@ -59,12 +59,15 @@ class YamlFields {
                            UnknownKey report = UnknownKey::kName) const {
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
-      if (contains(allowed, key)) continue;
+      if (contains(allowed, key)) {
+        continue;
+      }
       std::string problem = "unknown key";
       if (report == UnknownKey::kNameAndAllowed) {
         std::string list;
-        for (const std::string_view a : allowed)
+        for (const std::string_view a : allowed) {
           list += (list.empty() ? "" : ", ") + std::string(a);
+        }
         problem += " (expected one of: " + list + ")";
       }
       fail(join(path, key), problem);
@@ -84,9 +87,13 @@ class YamlFields {
   // A finite number: "expected a number" (not a scalar), "expected a number, got '<text>'",
   // "must be finite".
   double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "expected a number");
+    if (!node.IsScalar()) {
+      fail(field, "expected a number");
+    }
     const double value = as<double>(node, field, "expected a number, got '" + node.Scalar() + "'");
-    if (!std::isfinite(value)) fail(field, "must be finite");
+    if (!std::isfinite(value)) {
+      fail(field, "must be finite");
+    }
     return value;
   }
 
@@ -102,7 +109,9 @@ class YamlFields {
                 T* out) const {
     static_assert(std::is_same_v<T, double> || std::is_same_v<T, bool>);
     const YAML::Node node = parent[std::string(key)];
-    if (!node) return;
+    if (!node) {
+      return;
+    }
     if constexpr (std::is_same_v<T, bool>) {
       *out = boolean(node, join(path, key));
     } else {
@@ -113,7 +122,9 @@ class YamlFields {
  private:
   static bool contains(Keys keys, std::string_view key) {
     for (const std::string_view k : keys) {
-      if (k == key) return true;
+      if (k == key) {
+        return true;
+      }
     }
     return false;
   }
@@ -125,7 +136,9 @@ class YamlFields {
 template <class Error>
 std::string read_text_file(const std::string& path, const std::string& problem) {
   std::ifstream in(path);
-  if (!in) throw Error(path + ": " + problem);
+  if (!in) {
+    throw Error(path + ": " + problem);
+  }
   std::stringstream text;
   text << in.rdbuf();
   return text.str();

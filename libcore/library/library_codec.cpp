@@ -48,7 +48,9 @@ constexpr std::array<std::uint32_t, 256> make_crc_table() {
   std::array<std::uint32_t, 256> table{};
   for (std::uint32_t n = 0; n < 256; ++n) {
     std::uint32_t c = n;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    for (int k = 0; k < 8; ++k) {
+      c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
     table[n] = c;
   }
   return table;
@@ -78,7 +80,9 @@ std::uint64_t get_u64(std::span<const std::uint8_t> b, std::size_t at) {
 }
 
 void put_le(std::span<std::uint8_t> b, std::size_t at, std::uint64_t x, int bytes) {
-  for (int k = 0; k < bytes; ++k) b[at + k] = static_cast<std::uint8_t>(x >> (8 * k));
+  for (int k = 0; k < bytes; ++k) {
+    b[at + k] = static_cast<std::uint8_t>(x >> (8 * k));
+  }
 }
 
 // The CRC field's value: bytes 8..23 (version, flags, payload size) then the payload.
@@ -96,13 +100,17 @@ std::uint32_t image_crc(std::span<const std::uint8_t> image) {
 
 template <class Io, class V>
 void vec3(Io& io, V& v, const char* what) {
-  for (int k = 0; k < 3; ++k) io.f64(v[k], what);
+  for (int k = 0; k < 3; ++k) {
+    io.f64(v[k], what);
+  }
 }
 
 template <class Io, class M>
 void mat3(Io& io, M& m, const char* what) {
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) io.f64(m(i, j), what);
+    for (int j = 0; j < 3; ++j) {
+      io.f64(m(i, j), what);
+    }
   }
 }
 
@@ -151,7 +159,9 @@ void condition(Io& io, C& c) {
 template <class Io, class R>
 void report(Io& io, R& r) {
   io.boolean(r.converged, "report.converged");
-  for (auto* n : {&r.iterations, &r.outer_iterations, &r.grid_elements}) io.i32(*n, "report");
+  for (auto* n : {&r.iterations, &r.outer_iterations, &r.grid_elements}) {
+    io.i32(*n, "report");
+  }
   for (auto* x : {&r.residual, &r.constraint_violation, &r.optimality, &r.solve_time}) {
     io.f64(*x, "report");
   }
@@ -224,10 +234,14 @@ class Writer {
   std::vector<std::uint8_t> bytes;
 
   void u32(std::uint32_t x, const char* = nullptr) {
-    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<std::uint8_t>(x >> (8 * k)));
+    for (int k = 0; k < 4; ++k) {
+      bytes.push_back(static_cast<std::uint8_t>(x >> (8 * k)));
+    }
   }
   void u64(std::uint64_t x, const char* = nullptr) {
-    for (int k = 0; k < 8; ++k) bytes.push_back(static_cast<std::uint8_t>(x >> (8 * k)));
+    for (int k = 0; k < 8; ++k) {
+      bytes.push_back(static_cast<std::uint8_t>(x >> (8 * k)));
+    }
   }
   void i32(int x, const char*) { u32(static_cast<std::uint32_t>(x)); }
   void boolean(bool x, const char*) { bytes.push_back(x ? 1 : 0); }
@@ -242,7 +256,9 @@ class Writer {
   template <class Item, class Write>
   void sequence(const std::vector<Item>& items, const char* what, std::size_t, Write write) {
     count(items.size(), what);
-    for (const Item& item : items) write(item);
+    for (const Item& item : items) {
+      write(item);
+    }
   }
 
  private:
@@ -260,7 +276,9 @@ class Writer {
 std::size_t encoded_size(const MotionLibrary& library) {
   std::size_t size = kLibraryHeaderSize + 4 + library.library_id.size() + 4 +
                      library.vehicle_name.size() + 8 + 4 + 4;
-  for (const Trim& t : library.trims) size += kTrimMinSize + t.name.size();
+  for (const Trim& t : library.trims) {
+    size += kTrimMinSize + t.name.size();
+  }
   for (const Maneuver& m : library.maneuvers) {
     size += kManeuverMinSize + m.name.size() + kSampleSize * m.samples.size();
   }
@@ -313,7 +331,9 @@ class Reader {
     x = byte == 1;
   }
   void turn_rate_copy() {
-    if (version_ != 1) return;
+    if (version_ != 1) {
+      return;
+    }
     double copy = 0.0;
     f64(copy, "trim turn_rate");
     turn_rate_copies.push_back(copy);
@@ -329,7 +349,9 @@ class Reader {
   template <class Item, class Read>
   void sequence(std::vector<Item>& items, const char* what, std::size_t element_size, Read read) {
     items.resize(count(what, element_size));
-    for (Item& item : items) read(item);
+    for (Item& item : items) {
+      read(item);
+    }
   }
 
  private:
@@ -398,7 +420,9 @@ MotionLibrary decode(std::span<const std::uint8_t> bytes, const std::string& ori
   }
   check_turn_rate_copies(library, r.turn_rate_copies, origin);
   const std::vector<std::string> problems = validate_library(library);
-  if (!problems.empty()) fail(origin, "invalid library: " + summarize_problems(problems));
+  if (!problems.empty()) {
+    fail(origin, "invalid library: " + summarize_problems(problems));
+  }
   return library;
 }
 
@@ -406,7 +430,9 @@ MotionLibrary decode(std::span<const std::uint8_t> bytes, const std::string& ori
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
   std::uint32_t c = crc ^ 0xFFFFFFFFu;
-  for (const std::uint8_t b : bytes) c = kCrcTable[(c ^ b) & 0xFFu] ^ (c >> 8);
+  for (const std::uint8_t b : bytes) {
+    c = kCrcTable[(c ^ b) & 0xFFu] ^ (c >> 8);
+  }
   return c ^ 0xFFFFFFFFu;
 }
 

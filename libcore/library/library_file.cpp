@@ -42,12 +42,20 @@ void save_library(const MotionLibrary& library, const std::string& path) {
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) abandon("write");
+    if (n < 0 && errno == EINTR) {
+      continue;
+    }
+    if (n <= 0) {
+      abandon("write");
+    }
     written += static_cast<std::size_t>(n);
   }
-  if (::fchmod(fd, 0644) != 0) abandon("chmod");
-  if (::fsync(fd) != 0) abandon("fsync");
+  if (::fchmod(fd, 0644) != 0) {
+    abandon("chmod");
+  }
+  if (::fsync(fd) != 0) {
+    abandon("fsync");
+  }
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(temp.c_str());
@@ -59,7 +67,9 @@ void save_library(const MotionLibrary& library, const std::string& path) {
     fail(path, "cannot write (rename): " + errno_text(error) + "; the file is unchanged");
   }
   std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (folder.empty()) folder = ".";
+  if (folder.empty()) {
+    folder = ".";
+  }
   const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir_fd >= 0) {
     ::fsync(dir_fd);
@@ -69,23 +79,35 @@ void save_library(const MotionLibrary& library, const std::string& path) {
 
 MotionLibrary load_library(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(path, "cannot open: " + errno_text(errno));
+  if (fd < 0) {
+    fail(path, "cannot open: " + errno_text(errno));
+  }
   struct FdCloser {
     int fd;
     ~FdCloser() { ::close(fd); }
   } closer{fd};
   struct stat info {};
-  if (::fstat(fd, &info) != 0) fail(path, "cannot stat: " + errno_text(errno));
-  if (!S_ISREG(info.st_mode)) fail(path, "not a regular file");
+  if (::fstat(fd, &info) != 0) {
+    fail(path, "cannot stat: " + errno_text(errno));
+  }
+  if (!S_ISREG(info.st_mode)) {
+    fail(path, "not a regular file");
+  }
   const auto file_size = static_cast<std::uint64_t>(info.st_size);
 
   const auto read_at_most = [&](std::uint8_t* data, std::size_t size) {
     std::size_t done = 0;
     while (done < size) {
       const ssize_t n = ::read(fd, data + done, size - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) fail(path, "cannot read: " + errno_text(errno));
-      if (n == 0) break;
+      if (n < 0 && errno == EINTR) {
+        continue;
+      }
+      if (n < 0) {
+        fail(path, "cannot read: " + errno_text(errno));
+      }
+      if (n == 0) {
+        break;
+      }
       done += static_cast<std::size_t>(n);
     }
     return done;

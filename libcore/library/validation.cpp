@@ -45,14 +45,20 @@ bool is_utf8(const std::string& s) {
     } else {
       return false;
     }
-    if (n - i <= extra) return false;
+    if (n - i <= extra) {
+      return false;
+    }
     for (std::size_t k = 1; k <= extra; ++k) {
       const auto d = static_cast<unsigned char>(s[i + k]);
-      if ((d & 0xC0u) != 0x80u) return false;
+      if ((d & 0xC0u) != 0x80u) {
+        return false;
+      }
       code = (code << 6) | (d & 0x3Fu);
     }
     const bool overlong = (extra == 2 && code < 0x800) || (extra == 3 && code < 0x10000);
-    if (overlong || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    if (overlong || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+      return false;
+    }
     i += extra + 1;
   }
   return true;
@@ -60,11 +66,17 @@ bool is_utf8(const std::string& s) {
 
 // A short printable form of a name for messages.
 std::string shown_name(const std::string& name) {
-  if (!is_utf8(name)) return "<not UTF-8>";
+  if (!is_utf8(name)) {
+    return "<not UTF-8>";
+  }
   constexpr std::size_t kMax = 48;
-  if (name.size() <= kMax) return '"' + name + '"';
+  if (name.size() <= kMax) {
+    return '"' + name + '"';
+  }
   std::size_t cut = kMax;
-  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0u) == 0x80u) --cut;
+  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0u) == 0x80u) {
+    --cut;
+  }
   return '"' + name.substr(0, cut) + "...\"";
 }
 
@@ -79,9 +91,13 @@ struct Where {
   static constexpr std::size_t kNoSample = std::numeric_limits<std::size_t>::max();
 
   std::string str() const {
-    if (kind == nullptr) return "library";
+    if (kind == nullptr) {
+      return "library";
+    }
     std::string s = record_label(kind, index, id, *name);
-    if (sample != kNoSample) s += ".samples[" + std::to_string(sample) + "]";
+    if (sample != kNoSample) {
+      s += ".samples[" + std::to_string(sample) + "]";
+    }
     return s;
   }
 };
@@ -94,15 +110,21 @@ class Validator {
     problems.push_back(where.str() + ": " + what);
   }
   void finite(const Where& w, const char* field, const char* sub, double x) {
-    if (!std::isfinite(x)) add(w, std::string(field) + sub + " is " + format_double(x));
+    if (!std::isfinite(x)) {
+      add(w, std::string(field) + sub + " is " + format_double(x));
+    }
   }
   void finite(const Where& w, const char* field, double x) { finite(w, field, "", x); }
   void non_negative(const Where& w, const char* field, double x) {
     finite(w, field, x);
-    if (x < 0.0) add(w, std::string(field) + " is negative (" + format_double(x) + ")");
+    if (x < 0.0) {
+      add(w, std::string(field) + " is negative (" + format_double(x) + ")");
+    }
   }
   void non_negative(const Where& w, const char* field, int x) {
-    if (x < 0) add(w, std::string(field) + " is negative (" + std::to_string(x) + ")");
+    if (x < 0) {
+      add(w, std::string(field) + " is negative (" + std::to_string(x) + ")");
+    }
   }
   void vec3(const Where& w, const char* field, const Vec3d& v) {
     finite(w, field, ".x", v.x());
@@ -138,12 +160,16 @@ class Validator {
     non_negative(w, "report.solve_time", r.solve_time);
   }
   void utf8(const Where& w, const char* field, const std::string& s) {
-    if (!is_utf8(s)) add(w, std::string(field) + " is not valid UTF-8");
+    if (!is_utf8(s)) {
+      add(w, std::string(field) + " is not valid UTF-8");
+    }
   }
 };
 
 void validate_trim(Validator& check, const Where& where, const Trim& trim) {
-  if (trim.id == kNoId) check.add(where, "id is 0 (kNoId)");
+  if (trim.id == kNoId) {
+    check.add(where, "id is 0 (kNoId)");
+  }
   check.utf8(where, "name", trim.name);
   check.non_negative(where, "condition.speed", trim.condition.speed);
   check.finite(where, "condition.climb_rate", trim.condition.climb_rate);
@@ -161,7 +187,9 @@ void validate_rotation(Validator& check, const Where& where, const Mat3d& r) {
       {"(0,0)", "(0,1)", "(0,2)"}, {"(1,0)", "(1,1)", "(1,2)"}, {"(2,0)", "(2,1)", "(2,2)"}};
   if (!r.allFinite()) {
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) check.finite(where, "delta_rotation", kEntries[i][j], r(i, j));
+      for (int j = 0; j < 3; ++j) {
+        check.finite(where, "delta_rotation", kEntries[i][j], r(i, j));
+      }
     }
     return;
   }
@@ -175,7 +203,9 @@ void validate_rotation(Validator& check, const Where& where, const Mat3d& r) {
 
 void validate_maneuver(Validator& check, const Where& where, const Maneuver& m,
                        const std::unordered_set<std::uint32_t>& trim_ids) {
-  if (m.id == kNoId) check.add(where, "id is 0 (kNoId)");
+  if (m.id == kNoId) {
+    check.add(where, "id is 0 (kNoId)");
+  }
   check.utf8(where, "name", m.name);
   if (!trim_ids.contains(m.from_trim)) {
     check.add(where, "from_trim " + std::to_string(m.from_trim) +
@@ -191,7 +221,9 @@ void validate_maneuver(Validator& check, const Where& where, const Maneuver& m,
   check.finite(where, "delta_chi", m.delta_chi);
   check.non_negative(where, "max_load_factor", m.max_load_factor);
   check.finite(where, "n_max", m.n_max);
-  if (!(m.n_max > 0.0)) check.add(where, "n_max is not positive (" + format_double(m.n_max) + ")");
+  if (!(m.n_max > 0.0)) {
+    check.add(where, "n_max is not positive (" + format_double(m.n_max) + ")");
+  }
   check.report(where, m.report);
   check.non_negative(where, "verification.speed_error", m.verification.speed_error);
   check.non_negative(where, "verification.attitude_error", m.verification.attitude_error);
@@ -227,9 +259,13 @@ std::string record_label(const char* kind, std::size_t index, std::uint32_t id,
 }
 
 std::string summarize_problems(const std::vector<std::string>& problems) {
-  if (problems.empty()) return "";
+  if (problems.empty()) {
+    return "";
+  }
   std::string summary = problems.front();
-  if (problems.size() > 1) summary += " (and " + std::to_string(problems.size() - 1) + " more)";
+  if (problems.size() > 1) {
+    summary += " (and " + std::to_string(problems.size() - 1) + " more)";
+  }
   return summary;
 }
 
