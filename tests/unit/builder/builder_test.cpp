@@ -190,16 +190,17 @@ TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
   level.trim.v_body = helix::library::Vec3d(20.0, 0.0, 0.0);
   ASSERT_EQ(hb::add_trim(lib, level, "level_20").status, Status::kDone);
   const helix::library::MotionLibrary before = lib;
+  const auto expect_refused = [&](const hb::EditOutcome& outcome, const std::string& reason) {
+    EXPECT_EQ(outcome.status, Status::kFailed);
+    EXPECT_NE(outcome.reason.find(reason), std::string::npos) << outcome.reason;
+    EXPECT_EQ(lib, before);
+  };
 
   helix::primitives::TrimSolution nan_power = level;
   nan_power.trim.power_required = std::numeric_limits<double>::quiet_NaN();
-  const hb::EditOutcome trim = hb::add_trim(lib, nan_power, "broken");
-  EXPECT_EQ(trim.status, Status::kFailed);
-  EXPECT_NE(trim.reason.find("the solved trim would make the library invalid: trims[1] (id 2 "
-                             "\"broken\"): power_required is nan"),
-            std::string::npos)
-      << trim.reason;
-  EXPECT_EQ(lib, before);
+  expect_refused(hb::add_trim(lib, nan_power, "broken"),
+                 "the solved trim would make the library invalid: trims[1] (id 2 \"broken\"): "
+                 "power_required is nan");
 
   helix::primitives::ManeuverSolution hold;
   hold.ok = true;
@@ -208,13 +209,8 @@ TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
   hold.maneuver.duration = 1.0;
   hold.maneuver.verification.passed = true;
   hold.maneuver.delta_rotation = 2.0 * helix::library::Mat3d::Identity();
-  const hb::EditOutcome maneuver = hb::add_maneuver(lib, hold);
-  EXPECT_EQ(maneuver.status, Status::kFailed);
-  EXPECT_NE(maneuver.reason.find("maneuvers[0] (id 1 \"level_20->level_20\"): delta_rotation is "
-                                 "not a rotation"),
-            std::string::npos)
-      << maneuver.reason;
-  EXPECT_EQ(lib, before);
+  expect_refused(hb::add_maneuver(lib, hold),
+                 "maneuvers[0] (id 1 \"level_20->level_20\"): delta_rotation is not a rotation");
 
   hold.maneuver.delta_rotation = helix::library::Mat3d::Identity();
   EXPECT_EQ(hb::add_maneuver(lib, hold).status, Status::kDone);
