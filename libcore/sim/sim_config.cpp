@@ -10,32 +10,25 @@ namespace helix::sim {
 
 namespace {
 
-class Reader {
+// The simulator configuration's fields: every key optional, unknown keys listed.
+class Reader : public config::YamlFields<SimConfigError> {
  public:
-  using Fields = config::YamlFields<SimConfigError>;
+  using YamlFields::YamlFields;
 
-  explicit Reader(std::string origin) : fields_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    fields_.fail(path, what);
+  YAML::Node parse(const std::string& text) const {
+    return YamlFields::parse(text, "not valid YAML");
   }
-
-  YAML::Node parse(const std::string& text) const { return fields_.parse(text, "not valid YAML"); }
 
   // Checks that `node` is a map with keys among `allowed`.
   void keys(const YAML::Node& node, const std::string& path, config::Keys allowed) const {
     if (!node.IsMap()) fail(path.empty() ? "(top level)" : path, "must be a mapping");
-    fields_.reject_unknown_keys(node, path, allowed, config::UnknownKey::kNameAndAllowed);
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return Fields::join(path, key);
+    reject_unknown_keys(node, path, allowed, config::UnknownKey::kNameAndAllowed);
   }
 
   template <class T>
   void read(const YAML::Node& parent, const std::string& path, const char* key, T* out) const {
     const YAML::Node node = parent[key];
-    if (node) *out = fields_.as<T>(node, join(path, key), "wrong type");
+    if (node) *out = as<T>(node, join(path, key), "wrong type");
   }
 
   void read_vec3(const YAML::Node& parent, const std::string& path, const char* key,
@@ -45,12 +38,9 @@ class Reader {
     const std::string field = join(path, key);
     if (!node.IsSequence() || node.size() != 3) fail(field, "must be a list of 3 numbers");
     for (int i = 0; i < 3; ++i) {
-      (*out)[i] = fields_.as<double>(node[i], field, "must be a list of 3 numbers");
+      (*out)[i] = as<double>(node[i], field, "must be a list of 3 numbers");
     }
   }
-
- private:
-  Fields fields_;
 };
 
 void read_timing(const Reader& r, const YAML::Node& n, const std::string& p, SensorTiming* t) {

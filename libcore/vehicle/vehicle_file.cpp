@@ -54,18 +54,13 @@ std::string unit_list(Kind kind) {
   return s;
 }
 
-class Reader {
+// The vehicle file's fields: every key required, every quantity {value, unit, source}.
+class Reader : public config::YamlFields<VehicleFileError> {
  public:
-  using Fields = config::YamlFields<VehicleFileError>;
-
-  explicit Reader(std::string origin) : fields_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    fields_.fail(path, what);
-  }
+  using YamlFields::YamlFields;
 
   YAML::Node parse(const std::string& text) const {
-    return fields_.parse(text, "YAML syntax error");
+    return YamlFields::parse(text, "YAML syntax error");
   }
 
   // The child map `key` of `node`, which must hold exactly the keys `allowed`.
@@ -80,7 +75,7 @@ class Reader {
   }
 
   void check_keys(const YAML::Node& node, const std::string& path, config::Keys allowed) const {
-    fields_.reject_unknown_keys(node, path, allowed);
+    reject_unknown_keys(node, path, allowed);
     for (const std::string_view k : allowed) {
       if (!node[std::string(k)]) fail(join(path, k), "missing field");
     }
@@ -103,7 +98,7 @@ class Reader {
     const double f = factor(q, p, kind);
     std::vector<double> out;
     for (std::size_t i = 0; i < v.size(); ++i) {
-      out.push_back(to_double(v[i], Fields::at(p + ".value", i)) * f);
+      out.push_back(to_double(v[i], at(p + ".value", i)) * f);
     }
     return out;
   }
@@ -135,10 +130,6 @@ class Reader {
     return v;
   }
 
-  static std::string join(const std::string& path, std::string_view key) {
-    return Fields::join(path, key);
-  }
-
   static std::string fmt(double v) {
     std::ostringstream s;
     s << v;
@@ -167,12 +158,10 @@ class Reader {
   }
 
   double to_double(const YAML::Node& v, const std::string& p) const {
-    const double d = fields_.as<double>(v, p, "not a number");
+    const double d = as<double>(v, p, "not a number");
     if (!std::isfinite(d)) fail(p, "not a finite number");
     return d;
   }
-
-  Fields fields_;
 };
 
 Table make_table(const Reader& rd, const std::string& path, const std::vector<double>& x,
