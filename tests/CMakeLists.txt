@@ -9,6 +9,11 @@ add_library(helix_allocation_counter OBJECT support/allocation_counter.cpp)
 target_include_directories(helix_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(helix_allocation_counter PRIVATE helix_warnings)
 
+# A solved trim as the model and simulator tests use it (support/trim_point.hpp).
+add_library(helix_test_trim INTERFACE)
+target_include_directories(helix_test_trim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(helix_test_trim INTERFACE helix_primitives)
+
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(bench)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "vehicle/trim.hpp"
+#include "vehicle/flight_condition.hpp"
 
 namespace helix::builder {
 

@@ -11,8 +11,8 @@
 
 #include "kinematics/euler.hpp"
 #include "kinematics/types.hpp"
+#include "vehicle/flight_condition.hpp"
 #include "vehicle/model.hpp"
-#include "vehicle/trim.hpp"
 
 namespace helix::library {
 

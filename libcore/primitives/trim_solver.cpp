@@ -314,6 +314,27 @@ TrimSolution solve_trim(const vehicle::VehicleParams& params, const TrimRequest&
   return finish(params, request, options, best.z, best.residual, best.residual, iterations, 0);
 }
 
+std::vector<TrimSolution> solve_trim_sweep(const vehicle::VehicleParams& params,
+                                           const TrimRequest& base, double from, double to,
+                                           double step, const TrimSolverOptions& options) {
+  std::vector<TrimSolution> out;
+  if (!(step > 0.0)) return out;
+  const int n = static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
+  out.reserve(static_cast<std::size_t>(std::max(n, 0)));  // `previous` points into `out`
+  const library::Trim* previous = nullptr;
+  for (int i = 0; i < n; ++i) {
+    TrimRequest request = base;
+    request.condition.speed = from + i * step;
+    TrimSolution s = solve_trim(params, request, options, previous);
+    if (s.status == TrimStatus::kNotConverged && previous != nullptr) {
+      s = solve_trim(params, request, options, nullptr);
+    }
+    out.push_back(s);
+    previous = s.status == TrimStatus::kNotConverged ? nullptr : &out.back().trim;
+  }
+  return out;
+}
+
 TrimSolution solve_min_power_trim(const vehicle::VehicleParams& params, const TrimRequest& request,
                                   const TrimSolverOptions& options) {
   const TrimSolution square = solve_trim(params, request, options);

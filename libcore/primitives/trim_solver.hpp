@@ -5,12 +5,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "library/motion_library.hpp"
 #include "primitives/augmented_lagrangian.hpp"
 #include "primitives/feasibility.hpp"
+#include "vehicle/flight_condition.hpp"
 #include "vehicle/model.hpp"
-#include "vehicle/trim.hpp"
 
 namespace helix::primitives {
 
@@ -50,6 +51,8 @@ struct TrimSolution {
   library::Trim trim;                // the solved trim (valid only when ok())
   vehicle::Outputs<double> outputs;  // model outputs at the solution
   bool ok() const { return status == TrimStatus::kFeasible; }
+  // The vehicle state at the trim's altitude (air-relative: no wind).
+  vehicle::State<double> state() const { return trim.state(trim.condition.altitude); }
 };
 
 const char* to_string(TrimStatus s);
@@ -59,6 +62,13 @@ const char* to_string(TrimStatus s);
 TrimSolution solve_trim(const vehicle::VehicleParams& params, const TrimRequest& request,
                         const TrimSolverOptions& options = {},
                         const library::Trim* warm_start = nullptr);
+
+// Trims at speeds from..to (inclusive, step > 0), each warm-started from the previous one that
+// converged (continuation along the sweep); a failed warm start is retried cold. Empty when
+// step <= 0.
+std::vector<TrimSolution> solve_trim_sweep(const vehicle::VehicleParams& params,
+                                           const TrimRequest& base, double from, double to,
+                                           double step, const TrimSolverOptions& options = {});
 
 // Optimisation form (25): minimum power required subject to (24a-d) (the piloting condition is
 // dropped, so the side-slip is free) and g <= 0: load factor, power available, flapping; the

@@ -16,7 +16,8 @@ add_library(helix_smoother STATIC
   sampler.cpp
   baselines.cpp
   fillet.cpp
-  mission_file.cpp)
+  mission_file.cpp
+  sized_plan.cpp)
 target_include_directories(helix_smoother PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_smoother PUBLIC helix_library helix_kinematics Eigen3::Eigen yaml-cpp
                                      PRIVATE helix_warnings)

@@ -1,4 +1,5 @@
-// Linearisation of the model about a trim by forward-mode autodiff, and the mode classifier.
+// Linearisation of the model about a state and controls by forward-mode autodiff, and the mode
+// classifier.
 #include "vehicle/linearize.hpp"
 
 #include <ceres/jet.h>
@@ -22,22 +23,23 @@ Eigen::Matrix<double, kLinearStates, 1> linear_state_of(const State<double>& x) 
   return s;
 }
 
-LinearModel linearize(const VehicleParams& params, const TrimResult& trim, const Environment& env) {
+LinearModel linearize(const VehicleParams& params, const State<double>& state,
+                      const Controls<double>& controls, const Environment& env) {
   State<Jet> x;
   Controls<Jet> u;
-  const Eigen::Matrix<double, kLinearStates, 1> s0 = linear_state_of(trim.state);
+  const Eigen::Matrix<double, kLinearStates, 1> s0 = linear_state_of(state);
   for (int i = 0; i < 3; ++i) {
     x.v_body(i) = Jet(s0(i), i);
     x.omega_body(i) = Jet(s0(3 + i), 3 + i);
   }
   x.attitude.phi = Jet(s0(6), 6);
   x.attitude.theta = Jet(s0(7), 7);
-  x.attitude.psi = Jet(trim.state.attitude.psi);
-  x.r_ned = trim.state.r_ned.cast<Jet>();
-  u.a1 = Jet(trim.controls.a1, 8);
-  u.b1 = Jet(trim.controls.b1, 9);
-  u.theta0_mr = Jet(trim.controls.theta0_mr, 10);
-  u.theta0_tr = Jet(trim.controls.theta0_tr, 11);
+  x.attitude.psi = Jet(state.attitude.psi);
+  x.r_ned = state.r_ned.cast<Jet>();
+  u.a1 = Jet(controls.a1, 8);
+  u.b1 = Jet(controls.b1, 9);
+  u.theta0_mr = Jet(controls.theta0_mr, 10);
+  u.theta0_tr = Jet(controls.theta0_tr, 11);
   const Derivative<Jet> d = evaluate(params, x, u, env, static_cast<Outputs<Jet>*>(nullptr));
   Jet f[kLinearStates] = {d.v_body_dot(0),     d.v_body_dot(1),     d.v_body_dot(2),
                           d.omega_body_dot(0), d.omega_body_dot(1), d.omega_body_dot(2),
@@ -56,7 +58,7 @@ LinearModel linearize(const VehicleParams& params, const TrimResult& trim, const
     m.vector = v.col(i);
     for (int j = 0; j < kLinearStates; ++j) m.participation(j) = std::abs(v(j, i) * left(i, j));
     m.participation /= std::max(m.participation.sum(), 1e-300);
-    m.name = classify_mode(m.eigenvalue, m.participation, trim.condition.speed);
+    m.name = classify_mode(m.eigenvalue, m.participation, state.v_body.norm());
     lm.modes.push_back(m);
   }
   std::sort(lm.modes.begin(), lm.modes.end(), [](const Mode& a, const Mode& b) {

@@ -1,6 +1,7 @@
-// Linearised model about a trim: x_dot = A x + B u for the rigid-body states
-// (u, v, w, p, q, r, phi, theta) and controls (A1, B1, theta0_mr, theta0_tr), Jacobians exact from
-// ceres::Jet; eigenvalues and a mode classifier by eigenvector content (Padfield ch. 4 names).
+// Linearised model about any state and controls (a library trim: trim.state(altitude),
+// trim.controls): x_dot = A x + B u for the rigid-body states (u, v, w, p, q, r, phi, theta) and
+// controls (A1, B1, theta0_mr, theta0_tr), Jacobians exact from ceres::Jet; eigenvalues and a
+// mode classifier by eigenvector content (Padfield ch. 4 names).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "vehicle/trim.hpp"
+#include "vehicle/model.hpp"
+#include "vehicle/vehicle_params.hpp"
 
 namespace helix::vehicle {
 
@@ -35,12 +37,14 @@ struct LinearModel {
   std::vector<Mode> modes;  // eigenvalues sorted by real part, conjugate pairs adjacent
 };
 
-// (u,v,w,p,q,r,phi,theta) of a state, and the full state rebuilt from it (psi, r_ned kept).
+// (u,v,w,p,q,r,phi,theta) of a state.
 Eigen::Matrix<double, kLinearStates, 1> linear_state_of(const State<double>& x);
 
-// A = d x_dot / d x, B = d x_dot / d u at the trim (psi and position decouple: no wind).
-LinearModel linearize(const VehicleParams& params, const TrimResult& trim,
-                      const Environment& env = {});
+// A = d x_dot / d x, B = d x_dot / d u at (x, u) (psi and position decouple: no wind); the modes
+// are named for the flight speed |v_body|. Away from a trim x_dot(x, u) != 0 and A, B are the
+// local Jacobians.
+LinearModel linearize(const VehicleParams& params, const State<double>& state,
+                      const Controls<double>& controls, const Environment& env = {});
 
 // Names a mode from its state participation factors (unit-free) and the flight speed: real
 // modes by their dominant state, oscillations by longitudinal vs lateral content.

@@ -1,5 +1,6 @@
-// `helix model trim | linearize | sweep`: trims of the flight-dynamics model (eq 24, Newton),
-// the linearised model about a trim with its named modes, and a speed sweep (issue 3).
+// `helix model trim | linearize | sweep`: trims of the flight-dynamics model (eq 24, the one trim
+// solver primitives::solve_trim), the linearised model about a trim with its named modes, and a
+// speed sweep with warm starts.
 #include <cmath>
 #include <complex>
 #include <iomanip>
@@ -9,8 +10,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "primitives/trim_solver.hpp"
 #include "vehicle/linearize.hpp"
-#include "vehicle/trim.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::cli {
@@ -18,6 +19,7 @@ namespace helix::cli {
 namespace {
 
 namespace v = helix::vehicle;
+namespace pr = helix::primitives;
 constexpr double kDeg = 180.0 / M_PI;
 
 struct ModelOptions {
@@ -54,23 +56,26 @@ v::FlightCondition condition_of(const ModelOptions& o) {
   return v::FlightCondition{o.speed, o.climb_rate, o.turn_rate, o.altitude, 0.0};
 }
 
-v::TrimResult solve_trim(const v::VehicleParams& p, const v::FlightCondition& fc) {
-  v::TrimResult t = v::trim(p, fc);
-  if (!t.ok()) throw CliError(t.reason);
+// A trim that was solved (feasible, or outside the envelope: then printed with the limits it
+// breaks); a trim that did not converge or an invalid condition is an error.
+pr::TrimSolution solve_trim(const v::VehicleParams& p, const v::FlightCondition& fc) {
+  pr::TrimSolution t = pr::solve_trim(p, pr::TrimRequest{"", fc});
+  if (!t.ok() && t.status != pr::TrimStatus::kInfeasible) throw CliError(t.reason);
   return t;
 }
 
-nlohmann::ordered_json trim_json(const v::TrimResult& t) {
-  const auto& x = t.state;
-  const auto& u = t.controls;
+nlohmann::ordered_json trim_json(const pr::TrimSolution& t) {
+  const v::State<double> x = t.state();
+  const auto& u = t.trim.controls;
   const auto& o = t.outputs;
+  const auto& c = t.trim.condition;
   return {
       {"condition",
-       {{"speed", t.condition.speed},
-        {"climb_rate", t.condition.climb_rate},
-        {"turn_rate", t.condition.turn_rate},
-        {"altitude", t.condition.altitude},
-        {"sideslip", t.condition.sideslip}}},
+       {{"speed", c.speed},
+        {"climb_rate", c.climb_rate},
+        {"turn_rate", c.turn_rate},
+        {"altitude", c.altitude},
+        {"sideslip", c.sideslip}}},
       {"attitude", {{"phi", x.attitude.phi}, {"theta", x.attitude.theta}, {"psi", x.attitude.psi}}},
       {"v_body", {x.v_body.x(), x.v_body.y(), x.v_body.z()}},
       {"omega_body", {x.omega_body.x(), x.omega_body.y(), x.omega_body.z()}},
@@ -95,21 +100,23 @@ nlohmann::ordered_json trim_json(const v::TrimResult& t) {
       {"incidence", o.incidence},
       {"sideslip", o.sideslip},
       {"density", o.density},
-      {"residual_norm", t.residual_norm},
-      {"iterations", t.iterations},
-      {"limit_notes", t.limit_notes},
+      {"residual_norm", t.trim.report.residual},
+      {"iterations", t.trim.report.iterations},
+      {"status", pr::to_string(t.status)},
+      {"limits_exceeded", t.status == pr::TrimStatus::kInfeasible ? t.reason : ""},
       {"units", "SI: m/s, rad, rad/s, N, N m, W, kg/m^3"}};
 }
 
-void print_trim(const v::VehicleParams& p, const v::TrimResult& t) {
-  const auto& x = t.state;
-  const auto& u = t.controls;
+void print_trim(const v::VehicleParams& p, const pr::TrimSolution& t) {
+  const v::State<double> x = t.state();
+  const auto& u = t.trim.controls;
   const auto& o = t.outputs;
+  const auto& c = t.trim.condition;
   std::cout << std::fixed << std::setprecision(3);
-  std::cout << p.name << " trim: V " << t.condition.speed << " m/s, climb "
-            << t.condition.climb_rate << " m/s, turn " << t.condition.turn_rate << " rad/s, alt "
-            << t.condition.altitude << " m (Newton: " << t.iterations << " iterations, residual "
-            << std::scientific << std::setprecision(1) << t.residual_norm << ")\n"
+  std::cout << p.name << " trim: V " << c.speed << " m/s, climb " << c.climb_rate << " m/s, turn "
+            << c.turn_rate << " rad/s, alt " << c.altitude << " m (" << t.trim.report.iterations
+            << " iterations, residual " << std::scientific << std::setprecision(1)
+            << t.trim.report.residual << ")\n"
             << std::fixed << std::setprecision(3);
   std::cout << "  attitude     phi " << x.attitude.phi * kDeg << " deg  theta "
             << x.attitude.theta * kDeg << " deg  psi " << x.attitude.psi * kDeg << " deg\n";
@@ -128,12 +135,14 @@ void print_trim(const v::VehicleParams& p, const v::TrimResult& t) {
             << std::setprecision(5) << o.lambda0_tr << std::setprecision(3) << "\n";
   std::cout << "  load factor  " << o.load_factor << "  incidence " << o.incidence * kDeg
             << " deg  sideslip " << o.sideslip * kDeg << " deg\n";
-  for (const auto& note : t.limit_notes) std::cout << "  warning: " << note << "\n";
+  if (t.status == pr::TrimStatus::kInfeasible) {
+    std::cout << "  warning: outside the envelope: " << t.reason << "\n";
+  }
 }
 
 void run_trim(const ModelOptions& o) {
   const v::VehicleParams p = load(o);
-  const v::TrimResult t = solve_trim(p, condition_of(o));
+  const pr::TrimSolution t = solve_trim(p, condition_of(o));
   if (o.json) {
     std::cout << trim_json(t).dump(2) << '\n';
   } else {
@@ -143,8 +152,8 @@ void run_trim(const ModelOptions& o) {
 
 void run_linearize(const ModelOptions& o) {
   const v::VehicleParams p = load(o);
-  const v::TrimResult t = solve_trim(p, condition_of(o));
-  const v::LinearModel lm = v::linearize(p, t);
+  const pr::TrimSolution t = solve_trim(p, condition_of(o));
+  const v::LinearModel lm = v::linearize(p, t.state(), t.trim.controls);
   if (o.json) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();
     nlohmann::ordered_json b = nlohmann::ordered_json::array();
@@ -198,12 +207,12 @@ void run_sweep(const ModelOptions& o) {
   ModelOptions base = o;
   base.speed = std::max(o.from, std::abs(o.climb_rate));
   const v::FlightCondition fc = condition_of(base);
-  const auto sweep = v::trim_sweep(p, fc, o.from, o.to, o.step);
+  const auto sweep = pr::solve_trim_sweep(p, pr::TrimRequest{"", fc}, o.from, o.to, o.step);
   if (o.json) {
     nlohmann::ordered_json arr = nlohmann::ordered_json::array();
     for (const auto& t : sweep) {
       nlohmann::ordered_json j = trim_json(t);
-      j["converged"] = t.ok();
+      j["converged"] = t.status != pr::TrimStatus::kNotConverged;
       if (!t.ok()) j["reason"] = t.reason;
       arr.push_back(j);
     }
@@ -215,15 +224,16 @@ void run_sweep(const ModelOptions& o) {
                "lambda0 |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << std::fixed;
   for (const auto& t : sweep) {
-    if (!t.ok()) {
-      std::cout << "| " << std::setprecision(1) << t.condition.speed
+    const auto& tr = t.trim;
+    if (t.status == pr::TrimStatus::kNotConverged || t.status == pr::TrimStatus::kInvalidRequest) {
+      std::cout << "| " << std::setprecision(1) << tr.condition.speed
                 << " | not converged: " << t.reason << " |\n";
       continue;
     }
-    std::cout << "| " << std::setprecision(1) << t.condition.speed << std::setprecision(2) << " | "
-              << t.state.attitude.theta * kDeg << " | " << t.state.attitude.phi * kDeg << " | "
-              << t.controls.a1 * kDeg << " | " << t.controls.b1 * kDeg << " | "
-              << t.controls.theta0_mr * kDeg << " | " << t.controls.theta0_tr * kDeg << " | "
+    std::cout << "| " << std::setprecision(1) << tr.condition.speed << std::setprecision(2) << " | "
+              << tr.attitude.theta * kDeg << " | " << tr.attitude.phi * kDeg << " | "
+              << tr.controls.a1 * kDeg << " | " << tr.controls.b1 * kDeg << " | "
+              << tr.controls.theta0_mr * kDeg << " | " << tr.controls.theta0_tr * kDeg << " | "
               << std::setprecision(1) << t.outputs.power_required / 1e3 << std::setprecision(2)
               << " | " << t.outputs.beta0 * kDeg << " | " << t.outputs.beta1c * kDeg << " | "
               << t.outputs.beta1s * kDeg << " | " << std::setprecision(4) << t.outputs.lambda0_mr
@@ -247,7 +257,7 @@ void add_model_command(CLI::App& app) {
   model->require_subcommand(1);
   auto opts = std::make_shared<ModelOptions>();
 
-  auto* trim = model->add_subcommand("trim", "trim (Newton) at a flight condition");
+  auto* trim = model->add_subcommand("trim", "trim (eq 24) at a flight condition");
   add_condition_options(trim, *opts, true);
   trim->callback([opts] { run_trim(*opts); });
 

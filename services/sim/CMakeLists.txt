@@ -6,8 +6,8 @@ target_link_libraries(helix_sim_service PUBLIC helix_sim helix_convert helix_idl
   PRIVATE helix_warnings)
 
 add_executable(helix-sim main.cpp)
-target_link_libraries(helix-sim PRIVATE helix_sim_service helix_sim helix_dds helix_convert
-  helix_vehicle helix_warnings)
+target_link_libraries(helix-sim PRIVATE helix_sim_service helix_sim helix_primitives helix_dds
+  helix_convert helix_vehicle helix_warnings)
 target_compile_definitions(helix-sim PRIVATE
   HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}"
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")

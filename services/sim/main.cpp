@@ -17,11 +17,11 @@
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "primitives/trim_solver.hpp"
 #include "sim/command_status.hpp"
 #include "sim/simulator.hpp"
 #include "simPubSubTypes.h"
 #include "sim_convert.hpp"
-#include "vehicle/trim.hpp"
 #include "vehicle/vehicle_file.hpp"
 #include "vehiclePubSubTypes.h"
 
@@ -64,7 +64,7 @@ std::chrono::milliseconds to_ms(double seconds) {
 class SimService {
  public:
   SimService(const Options& options, const helix::vehicle::VehicleParams& params,
-             const helix::sim::SimConfig& config, const helix::vehicle::TrimResult& trim)
+             const helix::sim::SimConfig& config, const helix::primitives::TrimSolution& trim)
       : options_(options),
         lock_step_(options.mode == "lockstep"),
         trim_(trim),
@@ -94,9 +94,9 @@ class SimService {
       return fail("lock-step: no ActuatorCommand writer and SimClock reader matched within " +
                   seconds_text(options_.lockstep_timeout) + " s");
     }
-    publish(sim_->reset(trim_.state, trim_.controls));  // Health leaves STARTING here
+    publish(sim_->reset(trim_.state(), trim_.trim.controls));  // Health leaves STARTING here
     std::cout << "running" << std::endl;
-    helix::vehicle::Controls<double> command = trim_.controls;
+    helix::vehicle::Controls<double> command = trim_.trim.controls;
     const auto start = Clock::now();
     while (!hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
       const std::uint64_t k = sim_->step_index();
@@ -231,7 +231,7 @@ class SimService {
 
   Options options_;
   bool lock_step_;
-  helix::vehicle::TrimResult trim_;
+  helix::primitives::TrimSolution trim_;
   std::unique_ptr<helix::sim::Simulator> sim_;
   hd::Participant participant_;
   hd::HealthReporter health_;
@@ -297,10 +297,16 @@ int main(int argc, char** argv) {
     const auto params = helix::vehicle::load_vehicle_file(options.vehicle);
     const auto config = helix::sim::load_sim_config(options.config);
     helix::vehicle::Environment env = config.environment;
-    const auto trim = helix::vehicle::trim(params, options.condition, env);
-    if (!trim.ok()) {
+    helix::primitives::TrimSolverOptions trim_options;
+    trim_options.environment = env;
+    const auto trim = helix::primitives::solve_trim(
+        params, helix::primitives::TrimRequest{"initial", options.condition}, trim_options);
+    if (trim.status == helix::primitives::TrimStatus::kNotConverged ||
+        trim.status == helix::primitives::TrimStatus::kInvalidRequest) {
       throw std::invalid_argument("initial trim refused: " + trim.reason);
     }
+    if (!trim.ok())
+      std::cerr << "helix-sim: initial trim outside the envelope: " << trim.reason << std::endl;
     SimService service(options, params, config, trim);
     return service.run();
   } catch (const CLI::ParseError& e) {

@@ -6,7 +6,7 @@ add_executable(helix_bench_kinematics kinematics_bench.cpp)
 target_link_libraries(helix_bench_kinematics PRIVATE helix_kinematics benchmark::benchmark_main helix_warnings)
 
 add_executable(helix_bench_vehicle vehicle_bench.cpp)
-target_link_libraries(helix_bench_vehicle PRIVATE helix_vehicle Ceres::ceres benchmark::benchmark_main helix_warnings)
+target_link_libraries(helix_bench_vehicle PRIVATE helix_vehicle helix_test_trim Ceres::ceres benchmark::benchmark_main helix_warnings)
 
 add_executable(helix_bench_library library_bench.cpp)
 target_link_libraries(helix_bench_library PRIVATE helix_library benchmark::benchmark_main helix_warnings)
@@ -20,7 +20,7 @@ target_link_libraries(helix_bench_smoother PRIVATE helix_smoother helix_allocati
   benchmark::benchmark_main helix_warnings)
 
 add_executable(helix_bench_sim sim_bench.cpp)
-target_link_libraries(helix_bench_sim PRIVATE helix_sim benchmark::benchmark_main helix_warnings)
+target_link_libraries(helix_bench_sim PRIVATE helix_sim helix_test_trim benchmark::benchmark_main helix_warnings)
 target_compile_definitions(helix_bench_sim PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}")
 
 add_executable(helix_bench_sim_service sim_service_bench.cpp)

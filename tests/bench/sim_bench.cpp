@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/simulator.hpp"
-#include "vehicle/trim.hpp"
+#include "trim_point.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::sim {
@@ -19,9 +19,9 @@ const vehicle::VehicleParams& lynx() {
   return p;
 }
 
-const vehicle::TrimResult& level_trim() {
-  static const vehicle::TrimResult t =
-      vehicle::trim(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.0, 100.0, 0.0});
+const helix::test::TrimPoint& level_trim() {
+  static const helix::test::TrimPoint t =
+      helix::test::trim_point(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.0, 100.0, 0.0});
   return t;
 }
 
@@ -33,7 +33,7 @@ void BM_SimulatedSecond(benchmark::State& state) {
   config.integrator.method = static_cast<IntegratorMethod>(state.range(0));
   const bool varying = state.range(1) != 0;
   Simulator sim(lynx(), config);
-  const vehicle::TrimResult& trim = level_trim();
+  const helix::test::TrimPoint& trim = level_trim();
   const int steps = static_cast<int>(config.control_rate_hz);
   for (auto _ : state) {
     sim.reset(trim.state, trim.controls);
@@ -59,7 +59,7 @@ BENCHMARK(BM_SimulatedSecond)
 
 // One model evaluation (the unit of integration cost).
 void BM_ModelEvaluation(benchmark::State& state) {
-  const vehicle::TrimResult& trim = level_trim();
+  const helix::test::TrimPoint& trim = level_trim();
   Dynamics dynamics(lynx(), vehicle::Environment{});
   dynamics.set_inputs(StepInputs{trim.controls, Vec3::Zero(), Vec3::Zero()});
   StateVector x = pack(trim.state);

@@ -1,13 +1,14 @@
 // Model evaluations per second (issue 3: goal >= 1e6/s in double on one core) in double and in
-// ceres::Jet, plus a trim solve and a linearisation, for the Lynx in 40 m/s level flight.
+// ceres::Jet, plus a linearisation (trim solves: helix_bench_primitives), for the Lynx in 40 m/s
+// level flight.
 #include <benchmark/benchmark.h>
 #include <ceres/jet.h>
 
 #include <filesystem>
 
+#include "trim_point.hpp"
 #include "vehicle/linearize.hpp"
 #include "vehicle/model.hpp"
-#include "vehicle/trim.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace {
@@ -27,9 +28,9 @@ const VehicleParams& lynx() {
   return p;
 }
 
-const helix::vehicle::TrimResult& cruise() {
-  static const helix::vehicle::TrimResult t =
-      helix::vehicle::trim(lynx(), helix::vehicle::FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0});
+const helix::test::TrimPoint& cruise() {
+  static const helix::test::TrimPoint t =
+      helix::test::trim_point(lynx(), helix::vehicle::FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0});
   return t;
 }
 
@@ -72,16 +73,9 @@ void BM_EvaluateJet(benchmark::State& st) {
 BENCHMARK(BM_EvaluateJet<7>);
 BENCHMARK(BM_EvaluateJet<12>);
 
-void BM_Trim(benchmark::State& st) {
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(
-        helix::vehicle::trim(lynx(), helix::vehicle::FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0}));
-  }
-}
-BENCHMARK(BM_Trim);
-
 void BM_Linearize(benchmark::State& st) {
-  for (auto _ : st) benchmark::DoNotOptimize(helix::vehicle::linearize(lynx(), cruise()));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(helix::vehicle::linearize(lynx(), cruise().state, cruise().controls));
 }
 BENCHMARK(BM_Linearize);
 

@@ -157,7 +157,7 @@ TEST_F(SimService, BadConfigurationIsRefusedWithItsReason) {
   };
   const std::vector<Case> cases = {
       {{"--config", bad}, "enabeld"},
-      {{"--speed", "200"}, "initial trim refused: trim did not converge"},
+      {{"--speed", "200"}, "initial trim refused: trim not converged"},
       {{"--domain", "300"}, "300"},
       {{"--config", path("missing.yaml")}, "missing.yaml"},
   };

@@ -1,8 +1,9 @@
 # Unit tests of libcore/primitives against independent references: the model evaluated
-# directly, the Newton trim of libcore/vehicle, finite differences, re-evaluated load factors.
-add_executable(helix_test_primitives trim_solver_test.cpp transcription_test.cpp maneuver_test.cpp
-  augmented_lagrangian_test.cpp)
-target_link_libraries(helix_test_primitives PRIVATE helix_primitives GTest::gtest_main helix_warnings)
+# directly, closed forms and published trends of trims, finite differences, re-evaluated load
+# factors.
+add_executable(helix_test_primitives trim_solver_test.cpp trim_trends_test.cpp
+  transcription_test.cpp maneuver_test.cpp augmented_lagrangian_test.cpp)
+target_link_libraries(helix_test_primitives PRIVATE helix_primitives helix_test_trim GTest::gtest_main helix_warnings)
 target_compile_definitions(helix_test_primitives PRIVATE
   HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data")
 gtest_discover_tests(helix_test_primitives TEST_PREFIX "primitives." DISCOVERY_TIMEOUT 60)

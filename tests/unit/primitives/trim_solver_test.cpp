@@ -1,5 +1,5 @@
 // The Ceres trim (24)-(25) against independent references: the model's state derivative
-// evaluated directly, the Newton trim of libcore/vehicle, the envelope.
+// evaluated directly, the asked-for inertial velocity (24c), the envelope.
 #include "primitives/trim_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,6 @@
 
 #include "kinematics/euler.hpp"
 #include "test_support.hpp"
-#include "vehicle/trim.hpp"
 
 namespace helix::primitives {
 namespace {
@@ -39,7 +38,7 @@ struct Case {
 
 class SquareTrim : public ::testing::TestWithParam<Case> {};
 
-TEST_P(SquareTrim, IsAnEquilibriumAndMatchesNewton) {
+TEST_P(SquareTrim, IsAnEquilibriumWithTheAskedVelocity) {
   const Case c = GetParam();
   const TrimSolution s = solve_trim(lynx(), request(c.speed, c.climb, c.turn));
   ASSERT_TRUE(s.ok()) << s.reason;
@@ -49,16 +48,16 @@ TEST_P(SquareTrim, IsAnEquilibriumAndMatchesNewton) {
     EXPECT_NEAR(s.trim.v_body.y(), 0.0, 1e-9);  // null side-slip (24e)
   }
 
-  const vehicle::TrimResult n =
-      vehicle::trim(lynx(), vehicle::FlightCondition{c.speed, c.climb, c.turn, 0.0, 0.0});
-  ASSERT_TRUE(n.ok()) << n.reason;
-  EXPECT_NEAR(s.trim.attitude.theta, n.state.attitude.theta, 1e-6);
-  EXPECT_NEAR(s.trim.attitude.phi, n.state.attitude.phi, 1e-6);
-  EXPECT_NEAR(s.trim.controls.a1, n.controls.a1, 1e-6);
-  EXPECT_NEAR(s.trim.controls.b1, n.controls.b1, 1e-6);
-  EXPECT_NEAR(s.trim.controls.theta0_mr, n.controls.theta0_mr, 1e-6);
-  EXPECT_NEAR(s.trim.controls.theta0_tr, n.controls.theta0_tr, 1e-6);
-  EXPECT_NEAR(s.trim.power_required, n.outputs.power_required, 1e-3 * n.outputs.power_required);
+  // (24c) flying North: v_ned = (sqrt(V^2 - Vz^2), 0, -Vz).
+  const kinematics::Vec3<double> v_ned = s.trim.v_ned();
+  EXPECT_NEAR(v_ned.x(), std::sqrt(c.speed * c.speed - c.climb * c.climb), 1e-9);
+  EXPECT_NEAR(v_ned.y(), 0.0, 1e-9);
+  EXPECT_NEAR(v_ned.z(), -c.climb, 1e-9);
+  // The stored power and load factor are the model's at the solution.
+  vehicle::Outputs<double> out;
+  vehicle::evaluate(lynx(), s.state(), s.trim.controls, vehicle::Environment{}, &out);
+  EXPECT_EQ(s.trim.power_required, out.power_required);
+  EXPECT_EQ(s.trim.load_factor, out.load_factor);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lynx, SquareTrim,

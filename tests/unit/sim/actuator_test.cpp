@@ -118,7 +118,7 @@ TEST(Actuators, OutOfRangeIsClampedAndReported) {
 TEST(Actuators, SimulatorSurvivesGarbageCommands) {
   SimConfig config;  // defaults: noise, turbulence, lags, delays
   Simulator sim(test::lynx(), config);
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   sim.reset(trim.state, trim.controls);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < 50; ++k) {

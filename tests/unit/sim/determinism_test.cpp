@@ -21,7 +21,7 @@ SimConfig noisy(std::uint64_t seed) {
 
 // 3 s from the level trim with a new command every step (the sine makes CVODE restart).
 std::vector<double> record(Simulator& sim) {
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   sim.reset(trim.state, trim.controls);
   std::vector<double> trace;
   for (int k = 0; k < 150; ++k) {
@@ -71,7 +71,7 @@ TEST(Determinism, OtherSeedGivesOtherNoise) {
 
 TEST(Determinism, StepIndexAndTimeAdvanceExactlyOneStep) {
   Simulator sim(test::lynx(), ideal_config());
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   sim.reset(trim.state, trim.controls);
   EXPECT_EQ(sim.step_index(), 0u);
   for (int k = 1; k <= 7; ++k) {

@@ -36,7 +36,7 @@ std::vector<StateVector> fly(IntegratorMethod method, int rk4_substeps, double r
   config.integrator.abs_tol_angle *= scale;
   config.integrator.abs_tol_position *= scale;
   Simulator sim(test::lynx(), config);
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   sim.reset(trim.state, trim.controls);
   std::vector<StateVector> history;
   for (int k = 0; k < 200; ++k) {

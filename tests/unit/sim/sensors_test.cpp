@@ -167,7 +167,7 @@ TEST(Sensors, SimulatorGnssLagsTheTruthByItsDelay) {
   SimConfig config = ideal_config();
   config.sensors.gnss.timing = {true, 10.0, 4};
   Simulator sim(test::lynx(), config);
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   std::vector<Vec3> truth{sim.reset(trim.state, trim.controls).truth.state.r_ned};
   for (int k = 1; k <= 100; ++k) {
     const StepOutput& out = sim.step(trim.controls);

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "vehicle/trim.hpp"
+#include "trim_point.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::sim::test {
@@ -15,15 +15,15 @@ inline const vehicle::VehicleParams& lynx() {
 }
 
 // Lynx trims at 100 m: 20 m/s level, and a 20 m/s level right turn at 0.1 rad/s.
-inline const vehicle::TrimResult& level_trim() {
-  static const vehicle::TrimResult t =
-      vehicle::trim(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.0, 100.0, 0.0});
+inline const helix::test::TrimPoint& level_trim() {
+  static const helix::test::TrimPoint t =
+      helix::test::trim_point(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.0, 100.0, 0.0});
   return t;
 }
 
-inline const vehicle::TrimResult& turn_trim() {
-  static const vehicle::TrimResult t =
-      vehicle::trim(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.1, 100.0, 0.0});
+inline const helix::test::TrimPoint& turn_trim() {
+  static const helix::test::TrimPoint t =
+      helix::test::trim_point(lynx(), vehicle::FlightCondition{20.0, 0.0, 0.1, 100.0, 0.0});
   return t;
 }
 

@@ -22,7 +22,7 @@ struct Drift {
 
 // Flies the trim for `seconds` in a steady wind: the air-relative motion must be the trim's
 // (Galilean invariance) and the path the trim's helix carried along by the wind.
-Drift fly_trim(const vehicle::TrimResult& trim, IntegratorMethod method, double seconds,
+Drift fly_trim(const helix::test::TrimPoint& trim, IntegratorMethod method, double seconds,
                const Vec3& wind = Vec3::Zero()) {
   EXPECT_TRUE(trim.ok()) << trim.reason;
   SimConfig config = ideal_config();

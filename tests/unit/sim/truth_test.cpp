@@ -14,7 +14,7 @@
 namespace helix::sim {
 namespace {
 
-void check_specific_force(const vehicle::TrimResult& trim) {
+void check_specific_force(const helix::test::TrimPoint& trim) {
   Simulator sim(test::lynx(), ideal_config());
   sim.reset(trim.state, trim.controls);
   const Truth& t = sim.step(trim.controls).truth;
@@ -39,7 +39,7 @@ TEST(Truth, SpecificForceInATurnIncludesTheCentripetalTerm) {
 // crash; the run stays stopped until reset() and then recovers.
 TEST(Truth, LeavingTheDomainStopsTheRunWithAReason) {
   Simulator sim(test::lynx(), ideal_config());
-  const vehicle::TrimResult& trim = test::level_trim();
+  const helix::test::TrimPoint& trim = test::level_trim();
   vehicle::State<double> steep = trim.state;
   steep.attitude.theta = 1.49;
   steep.omega_body = Vec3(0.0, 2.0, 0.0);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "trim_point.hpp"
 
 namespace helix::vehicle {
 namespace {
@@ -39,8 +40,8 @@ void perturb_control(Controls<double>& u, int i, double h) {
   *c[i] += h;
 }
 
-void check_against_fd(const VehicleParams& p, const TrimResult& t) {
-  const LinearModel lm = linearize(p, t);
+void check_against_fd(const VehicleParams& p, const helix::test::TrimPoint& t) {
+  const LinearModel lm = linearize(p, t.state, t.controls);
   for (int j = 0; j < 12; ++j) {
     const double h = 1e-5;
     auto central = [&](double hh) {
@@ -67,11 +68,13 @@ void check_against_fd(const VehicleParams& p, const TrimResult& t) {
 
 TEST(Linearize, MatricesEqualFiniteDifferences) {
   for (double v : {0.0, 20.0, 40.0, 70.0}) {
-    const TrimResult t = trim(test::lynx(), FlightCondition{v, 0.0, 0.0, 0.0, 0.0});
+    const helix::test::TrimPoint t =
+        helix::test::trim_point(test::lynx(), FlightCondition{v, 0.0, 0.0, 0.0, 0.0});
     ASSERT_TRUE(t.ok());
     check_against_fd(test::lynx(), t);
   }
-  const TrimResult turn = trim(test::lynx(), FlightCondition{30.0, 3.0, 0.2, 500.0, 0.0});
+  const helix::test::TrimPoint turn =
+      helix::test::trim_point(test::lynx(), FlightCondition{30.0, 3.0, 0.2, 500.0, 0.0});
   ASSERT_TRUE(turn.ok());
   check_against_fd(test::lynx(), turn);
 }
@@ -85,8 +88,8 @@ const Mode* find(const LinearModel& lm, const std::string& name) {
 
 TEST(Linearize, LynxHoverModes) {
   const VehicleParams& p = test::lynx();
-  const TrimResult t = trim(p, FlightCondition{});
-  const LinearModel lm = linearize(p, t);
+  const helix::test::TrimPoint t = helix::test::trim_point(p, FlightCondition{});
+  const LinearModel lm = linearize(p, t.state, t.controls);
   const Mode* roll = find(lm, "roll subsidence");
   const Mode* heave = find(lm, "heave subsidence");
   const Mode* pitch = find(lm, "pitch subsidence");
@@ -115,7 +118,9 @@ TEST(Linearize, LynxHoverModes) {
 
 TEST(Linearize, LynxForwardFlightModes) {
   const VehicleParams& p = test::lynx();
-  const LinearModel lm = linearize(p, trim(p, FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0}));
+  const helix::test::TrimPoint t40 =
+      helix::test::trim_point(p, FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0});
+  const LinearModel lm = linearize(p, t40.state, t40.controls);
   const Mode* dutch = find(lm, "dutch roll");
   const Mode* phugoid = find(lm, "phugoid");
   const Mode* roll = find(lm, "roll subsidence");
@@ -159,8 +164,8 @@ TEST(Linearize, LynxHoverMatchesThePublishedLinearModel) {
   const Eigen::Matrix<double, 8, 8> ref = published_lynx_hover();
   const double ft = 0.3048;
   const VehicleParams& p = test::lynx();
-  const TrimResult t = trim(p, FlightCondition{});
-  const LinearModel lm = linearize(p, t);
+  const helix::test::TrimPoint t = helix::test::trim_point(p, FlightCondition{});
+  const LinearModel lm = linearize(p, t.state, t.controls);
   // Trim attitude implied by the gravity terms: w_dot/theta = -g sin(theta), w_dot/phi =
   // -g cos(theta) sin(phi) (ft/s^2): theta = 3.4 deg, phi = -3.1 deg.
   EXPECT_NEAR(t.state.attitude.theta, std::asin(-ref(7, 0) / 32.174), 0.5 * M_PI / 180);

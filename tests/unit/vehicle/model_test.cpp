@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "test_support.hpp"
-#include "vehicle/trim.hpp"
+#include "trim_point.hpp"
 
 namespace helix::vehicle {
 namespace {
@@ -19,7 +19,7 @@ using V3 = Eigen::Vector3d;
 
 TEST(Model, HoverTrimMatchesMomentumTheory) {
   const VehicleParams& p = test::lynx();
-  const TrimResult t = trim(p, FlightCondition{});
+  const helix::test::TrimPoint t = helix::test::trim_point(p, FlightCondition{});
   ASSERT_TRUE(t.ok()) << t.reason;
   const MainRotorParams& m = p.main_rotor;
   const double rho = 1.225;

@@ -1,21 +1,41 @@
-// Trim (24): the Lynx sweep 0-70 m/s is continuous and shows the known trends (Padfield's Lynx
-// trim figures); coordinated-turn bank angle and climb power match closed forms.
-#include "vehicle/trim.hpp"
-
+// Trim (24) on the flight-dynamics model: the Lynx sweep 0-70 m/s is continuous and shows the
+// known trends (Padfield's Lynx trim figures); coordinated-turn bank angle and climb power match
+// closed forms; the model's derivative vanishes at the solution.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "primitives/trim_solver.hpp"
 #include "test_support.hpp"
+#include "trim_point.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 namespace helix::vehicle {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+using helix::test::TrimPoint;
 
-const std::vector<TrimResult>& lynx_sweep() {
-  static const std::vector<TrimResult> s = trim_sweep(test::lynx(), FlightCondition{}, 0, 70, 5);
+const VehicleParams& uh60a() {
+  static const VehicleParams p =
+      load_vehicle_file(std::string(HELIX_VEHICLE_DATA_DIR) + "/uh60a.yaml");
+  return p;
+}
+
+std::vector<TrimPoint> sweep(const VehicleParams& p, double to, double step) {
+  std::vector<TrimPoint> out;
+  for (const auto& s : primitives::solve_trim_sweep(p, primitives::TrimRequest{}, 0, to, step))
+    out.push_back(helix::test::to_trim_point(s));
+  return out;
+}
+
+TrimPoint trim(const VehicleParams& p, const FlightCondition& c) {
+  return helix::test::trim_point(p, c);
+}
+
+const std::vector<TrimPoint>& lynx_sweep() {
+  static const std::vector<TrimPoint> s = sweep(primitives::test::lynx(), 70, 5);
   return s;
 }
 
@@ -23,13 +43,13 @@ TEST(Trim, LynxSweepConvergesAndIsContinuous) {
   const auto& s = lynx_sweep();
   ASSERT_EQ(s.size(), 15u);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    EXPECT_TRUE(s[i].ok()) << s[i].reason;
-    EXPECT_LT(s[i].residual_norm, 1e-8);
+    // Inside the envelope (controls within their limits, power available) at every speed.
+    EXPECT_EQ(s[i].status, primitives::TrimStatus::kFeasible) << s[i].reason;
+    EXPECT_LT(s[i].residual, 1e-8);
     EXPECT_LE(s[i].iterations, 20);
-    EXPECT_TRUE(s[i].limit_notes.empty()) << s[i].condition.speed;
     if (i == 0) continue;
-    const TrimResult& a = s[i - 1];
-    const TrimResult& b = s[i];
+    const TrimPoint& a = s[i - 1];
+    const TrimPoint& b = s[i];
     EXPECT_LT(std::abs(a.state.attitude.theta - b.state.attitude.theta), 1.5 * kDeg);
     EXPECT_LT(std::abs(a.state.attitude.phi - b.state.attitude.phi), 1.0 * kDeg);
     EXPECT_LT(std::abs(a.controls.theta0_mr - b.controls.theta0_mr), 1.0 * kDeg);
@@ -73,10 +93,10 @@ TEST(Trim, LynxSweepShowsTheKnownTrends) {
 }
 
 TEST(Trim, ResidualIsZeroAtTheTrimPoint) {
-  const TrimResult t = trim(test::lynx(), FlightCondition{40.0, 2.0, 0.1, 300.0, 0.0});
+  const TrimPoint t = trim(primitives::test::lynx(), FlightCondition{40.0, 2.0, 0.1, 300.0, 0.0});
   ASSERT_TRUE(t.ok()) << t.reason;
-  const Derivative<double> d = evaluate(test::lynx(), t.state, t.controls, Environment{},
-                                        static_cast<Outputs<double>*>(nullptr));
+  const Derivative<double> d = evaluate(primitives::test::lynx(), t.state, t.controls,
+                                        Environment{}, static_cast<Outputs<double>*>(nullptr));
   EXPECT_LT(d.v_body_dot.norm(), 1e-8);
   EXPECT_LT(d.omega_body_dot.norm(), 1e-8);
   EXPECT_NEAR(d.r_ned_dot.z(), -2.0, 1e-9);     // climb rate
@@ -91,7 +111,7 @@ TEST(Trim, ResidualIsZeroAtTheTrimPoint) {
 TEST(Trim, CoordinatedTurnBankAngle) {
   // Level turn without side-slip: tan(phi) ~ V Omega / g (rigid-body kinematics).
   for (double omega : {-0.2, 0.15}) {
-    const TrimResult t = trim(test::lynx(), FlightCondition{35.0, 0.0, omega, 0.0, 0.0});
+    const TrimPoint t = trim(primitives::test::lynx(), FlightCondition{35.0, 0.0, omega, 0.0, 0.0});
     ASSERT_TRUE(t.ok()) << t.reason;
     const double expected = std::atan(35.0 * omega / 9.80665);
     EXPECT_NEAR(t.state.attitude.phi, expected, 2.5 * kDeg) << omega;
@@ -101,9 +121,9 @@ TEST(Trim, CoordinatedTurnBankAngle) {
 
 TEST(Trim, ClimbPowerMatchesTheRateOfPotentialEnergy) {
   // At the bucket the induced power barely changes with climb: dP ~ W Vz (within 25 %).
-  const VehicleParams& p = test::lynx();
-  const TrimResult level = trim(p, FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0});
-  const TrimResult climb = trim(p, FlightCondition{40.0, 4.0, 0.0, 0.0, 0.0});
+  const VehicleParams& p = primitives::test::lynx();
+  const TrimPoint level = trim(p, FlightCondition{40.0, 0.0, 0.0, 0.0, 0.0});
+  const TrimPoint climb = trim(p, FlightCondition{40.0, 4.0, 0.0, 0.0, 0.0});
   ASSERT_TRUE(level.ok() && climb.ok());
   const double dp = (climb.outputs.power_mr + climb.outputs.power_tr) -
                     (level.outputs.power_mr + level.outputs.power_tr);
@@ -112,15 +132,15 @@ TEST(Trim, ClimbPowerMatchesTheRateOfPotentialEnergy) {
 }
 
 TEST(Trim, DirectSolveAtHighSpeedAndFailureReport) {
-  const TrimResult t = trim(test::lynx(), FlightCondition{70.0, 0.0, 0.0, 0.0, 0.0});
+  const TrimPoint t = trim(primitives::test::lynx(), FlightCondition{70.0, 0.0, 0.0, 0.0, 0.0});
   EXPECT_TRUE(t.ok()) << t.reason;
-  const TrimResult bad = trim(test::lynx(), FlightCondition{5.0, 8.0, 0.0, 0.0, 0.0});
+  const TrimPoint bad = trim(primitives::test::lynx(), FlightCondition{5.0, 8.0, 0.0, 0.0, 0.0});
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.reason.find("speed"), std::string::npos);
 }
 
 TEST(Trim, UH60ASweepConverges) {
-  for (const auto& t : trim_sweep(test::uh60a(), FlightCondition{}, 0, 70, 10)) {
+  for (const auto& t : sweep(uh60a(), 70, 10)) {
     EXPECT_TRUE(t.ok()) << t.reason;
   }
 }
