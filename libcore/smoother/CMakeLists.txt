@@ -12,6 +12,7 @@ add_library(helix_smoother STATIC
   climb_primitive.cpp
   spiral_primitive.cpp
   plan.cpp
+  mission_check.cpp
   smoother.cpp
   sampler.cpp
   baselines.cpp

@@ -29,106 +29,99 @@ int fastest(const LibraryIndex& index, std::span<const int> candidates, double s
 }  // namespace
 
 bool Smoother::select_and_build_instant(const Mission& mission) {
-  const std::size_t n = n_waypoints_;
-  pose_r_ = mission.waypoints_ned[0];
-  pose_chi_ = std::atan2(work_segments_[0].tangent.y(), work_segments_[0].tangent.x());
-  pose_t_ = 0.0;
-  decisions_[0] = WaypointDecision{};
-  decisions_[0].action = Action::kStart;
-  decisions_[0].strategy = strategy_;
-  decisions_[0].first_primitive = 0;
-  if (mission.hover_start && mission.hover_time > 0.0 &&
-      !push_trim(index_.trim(initial_level_), mission.hover_time, Role::kHover, 0)) {
-    return false;
-  }
-  decisions_[0].primitive_count = int(n_primitives_);
+  if (!begin_chain(mission)) return false;
   double eta_prev = 0.0;
-  for (std::size_t r = 0; r + 1 < n; ++r) {
-    const SegmentWork& s = work_segments_[r];
-    SegmentDecision& out = segments_[r];
-    out = SegmentDecision{};
-    out.length = s.length;
-    out.track = std::atan2(s.tangent.y(), s.tangent.x());
-    out.delta_z = s.delta_z;
-    out.speed = index_.trim(s.level).speed();
-    int climb = -1;
-    double climb_time = 0.0;
-    double climb_length = 0.0;
-    if (std::abs(s.delta_z) >= 1e-9) {
-      climb = fastest(index_, index_.straight_climbs(s.level), s.delta_z,
-                      [](const library::Trim& t) { return t.v_ned().z(); });
-      if (climb < 0) {
-        return fail(PlanError::kAltitudeUnreachable, int(r),
-                    "segment %zu: no straight climb/descent trim for %.3f m", r, -s.delta_z);
-      }
-      const library::Vec3d v = index_.trim(climb).v_ned();
-      climb_time = s.delta_z / v.z();
-      climb_length = v.x() * climb_time;
-      out.climb_trim = index_.trim(climb).id;
-      out.climb_length = climb_length;
-      out.climb_time = climb_time;
-    }
-    const bool last = r + 2 == n;
-    int turn = -1;
-    double xi_next = 0.0;
-    double turn_time = 0.0;
-    if (!last && !work_corners_[r + 1].straight) {
-      const double delta_chi = work_corners_[r + 1].delta_chi;
-      turn = fastest(index_, index_.level_turns(s.level), delta_chi,
-                     [](const library::Trim& t) { return t.turn_rate; });
-      if (turn < 0) {
-        return fail(PlanError::kMissingManeuver, int(r + 1),
-                    "way-point %zu: no level turn trim at %g m/s", r + 1, out.speed);
-      }
-      const library::Trim& tj = index_.trim(turn);
-      const double radius = std::hypot(tj.v_ned().x(), tj.v_ned().y()) / std::abs(tj.turn_rate);
-      xi_next = radius * std::tan(0.5 * std::abs(delta_chi));
-      turn_time = std::abs(delta_chi / tj.turn_rate);
-    }
-    const double room = s.length - eta_prev - climb_length - xi_next;
-    if (room < -1e-9) {
-      return fail(PlanError::kTooClose, int(r),
-                  "segment %zu: too short for instant switching (%.3f m missing)", r, -room);
-    }
-    if (climb >= 0 && !push_trim(index_.trim(climb), climb_time, Role::kClimb, int(r))) {
-      return false;
-    }
-    const double along = (pose_r_ - s.start).dot(s.tangent);
-    const double coast = std::max((s.length - xi_next - along) / out.speed, 0.0);
-    out.coasting_time = coast;
-    if (coast > 0.0 && !push_trim(index_.trim(s.level), coast, Role::kCoast, int(r))) return false;
-    if (last) break;
-    WaypointDecision& d = decisions_[r + 1];
-    d = WaypointDecision{};
-    d.strategy = strategy_;
-    d.delta_chi_requested = work_corners_[r + 1].delta_chi;
-    d.first_primitive = int(n_primitives_);
-    if (turn >= 0) {
-      d.action = Action::kInstant;
-      d.why = Why::kFastestTrim;
-      d.turn_trim = index_.trim(turn).id;
-      d.delta_chi_flown = d.delta_chi_requested;
-      d.xi = d.eta = xi_next;
-      d.transition_time = turn_time;
-      d.candidates_evaluated = int(index_.level_turns(s.level).size());
-      d.candidates_feasible = 1;
-      if (!push_trim(index_.trim(turn), turn_time, Role::kTurn, int(r + 1))) return false;
-    } else {
-      d.action = Action::kStraight;
-    }
-    d.primitive_count = int(n_primitives_) - d.first_primitive;
-    eta_prev = xi_next;
+  for (std::size_t r = 0; r + 1 < n_waypoints_; ++r) {
+    if (!build_instant_segment(r, &eta_prev)) return false;
   }
-  WaypointDecision& end = decisions_[n - 1];
-  end = WaypointDecision{};
-  end.action = Action::kEnd;
-  end.strategy = strategy_;
-  end.first_primitive = int(n_primitives_);
-  if (mission.hover_end && mission.hover_time > 0.0 &&
-      !push_trim(index_.trim(final_level_), mission.hover_time, Role::kHover, int(n - 1))) {
+  return end_chain(mission, nullptr);
+}
+
+// Segment r and the switch at W_r+1: its climb trim from the segment start, the coasting, and
+// the turn trim on the arc tangent to both segments; eta_prev: that arc's distance, in and out.
+bool Smoother::build_instant_segment(std::size_t r, double* eta_prev) {
+  const SegmentWork& s = work_segments_[r];
+  SegmentDecision& out = begin_segment(r);
+  int climb = -1;
+  int turn = -1;
+  double xi_next = 0.0;
+  double turn_time = 0.0;
+  if (!instant_climb(r, out, &climb) || !instant_turn(r, &turn, &xi_next, &turn_time)) {
     return false;
   }
-  end.primitive_count = int(n_primitives_) - end.first_primitive;
+  const double room = s.length - *eta_prev - out.climb_length - xi_next;
+  if (room < -kRoomTolerance) {
+    return fail(PlanError::kTooClose, int(r),
+                "segment %zu: too short for instant switching (%.3f m missing)", r, -room);
+  }
+  if (climb >= 0 && !push_trim(index_.trim(climb), out.climb_time, Role::kClimb, int(r))) {
+    return false;
+  }
+  if (!coast_to(r, s.length - xi_next, out)) return false;
+  if (r + 2 == n_waypoints_) return true;
+  *eta_prev = xi_next;
+  return record_instant_turn(r, turn, xi_next, turn_time);
+}
+
+// The fastest straight climb/descent trim of the segment's speed, held for Δz / V_z.
+bool Smoother::instant_climb(std::size_t r, SegmentDecision& out, int* climb) {
+  const SegmentWork& s = work_segments_[r];
+  if (!changes_altitude(s.delta_z)) return true;
+  *climb = fastest(index_, index_.straight_climbs(s.level), s.delta_z,
+                   [](const library::Trim& t) { return t.v_ned().z(); });
+  if (*climb < 0) {
+    return fail(PlanError::kAltitudeUnreachable, int(r),
+                "segment %zu: no straight climb/descent trim for %.3f m", r, -s.delta_z);
+  }
+  const library::Vec3d v = index_.trim(*climb).v_ned();
+  out.climb_trim = index_.trim(*climb).id;
+  out.climb_time = s.delta_z / v.z();
+  out.climb_length = v.x() * out.climb_time;
+  return true;
+}
+
+// The fastest level turn trim of the segment's speed at W_r+1, held for |Δχ| / |omega| on the
+// arc of tangent distance xi = (V / |omega|) tan(|Δχ| / 2); none at the end or when straight.
+bool Smoother::instant_turn(std::size_t r, int* turn, double* xi_next, double* turn_time) {
+  if (r + 2 == n_waypoints_ || work_corners_[r + 1].straight) return true;
+  const int level = work_segments_[r].level;
+  const double delta_chi = work_corners_[r + 1].delta_chi;
+  *turn = fastest(index_, index_.level_turns(level), delta_chi,
+                  [](const library::Trim& t) { return t.turn_rate; });
+  if (*turn < 0) {
+    return fail(PlanError::kMissingManeuver, int(r + 1),
+                "way-point %zu: no level turn trim at %g m/s", r + 1, index_.trim(level).speed());
+  }
+  const library::Trim& tj = index_.trim(*turn);
+  const double radius = std::hypot(tj.v_ned().x(), tj.v_ned().y()) / std::abs(tj.turn_rate);
+  *xi_next = radius * std::tan(0.5 * std::abs(delta_chi));
+  *turn_time = std::abs(delta_chi / tj.turn_rate);
+  return true;
+}
+
+// The decision at W_r+1 and its turn trim (-1: straight on).
+bool Smoother::record_instant_turn(std::size_t r, int turn, double xi_next, double turn_time) {
+  const int w = int(r + 1);
+  WaypointDecision& d = decisions_[w];
+  d = WaypointDecision{};
+  d.strategy = strategy_;
+  d.delta_chi_requested = work_corners_[w].delta_chi;
+  d.first_primitive = int(n_primitives_);
+  if (turn >= 0) {
+    const int level = work_segments_[r].level;
+    d.action = Action::kInstant;
+    d.why = Why::kFastestTrim;
+    d.turn_trim = index_.trim(turn).id;
+    d.delta_chi_flown = d.delta_chi_requested;
+    d.xi = d.eta = xi_next;
+    d.transition_time = turn_time;
+    d.candidates_evaluated = int(index_.level_turns(level).size());
+    d.candidates_feasible = 1;
+    if (!push_trim(index_.trim(turn), turn_time, Role::kTurn, w)) return false;
+  } else {
+    d.action = Action::kStraight;
+  }
+  d.primitive_count = int(n_primitives_) - d.first_primitive;
   return true;
 }
 

@@ -1,5 +1,7 @@
-// Names of the plan's enumerations, for reports and the CLI.
+// Names of the plan's enumerations, for reports and the CLI; the status constructors.
 #include "smoother/plan.hpp"
+
+#include <cstdio>
 
 namespace helix::smoother {
 
@@ -73,6 +75,28 @@ const char* to_string(PlanningMode mode) {
       return "cosine";
   }
   return "?";
+}
+
+PlanStatus plan_success() {
+  PlanStatus status;
+  status.ok = true;
+  return status;
+}
+
+PlanStatus plan_failure(PlanError error, int waypoint, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  const PlanStatus status = vplan_failure(error, waypoint, format, args);
+  va_end(args);
+  return status;
+}
+
+PlanStatus vplan_failure(PlanError error, int waypoint, const char* format, std::va_list args) {
+  PlanStatus status;
+  status.error = error;
+  status.waypoint = waypoint;
+  std::vsnprintf(status.reason.data(), status.reason.size(), format, args);
+  return status;
 }
 
 }  // namespace helix::smoother

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdarg>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -153,6 +154,13 @@ struct PlanStatus {
   std::array<char, 256> reason{};  // NUL-terminated, empty when ok
   const char* message() const { return reason.data(); }
 };
+
+// A passed status; a failed one: `error` at `waypoint` (-1: none), the reason formatted by the
+// printf rules and truncated to fit. No allocation.
+PlanStatus plan_success();
+PlanStatus plan_failure(PlanError error, int waypoint, const char* format, ...)
+    __attribute__((format(printf, 3, 4)));
+PlanStatus vplan_failure(PlanError error, int waypoint, const char* format, std::va_list args);
 
 // One point of the sampled goal trajectory (section IV-B's P_i*).
 struct GoalSample {

@@ -14,6 +14,7 @@
 // on anything but these counts; nothing allocates after construction.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -22,10 +23,20 @@
 #include "smoother/climb_primitive.hpp"
 #include "smoother/library_index.hpp"
 #include "smoother/plan.hpp"
+#include "smoother/selection.hpp"
 #include "smoother/spiral_primitive.hpp"
 #include "smoother/turn_primitive.hpp"
 
 namespace helix::smoother {
+
+// m, the |Δz| (45) below which a segment is flown level: no primitive 2 or 3 is planned for it.
+inline constexpr double kAltitudeTolerance = 1e-9;
+// m, slack of the room checks (44), (51) and of the baselines' segment room.
+inline constexpr double kRoomTolerance = 1e-9;
+
+// True when a segment's altitude change Δz (down) is flown, by primitive 2 or 3 (or the
+// baselines' climb trim).
+inline bool changes_altitude(double delta_z) { return std::abs(delta_z) >= kAltitudeTolerance; }
 
 struct Capacities {
   std::size_t max_waypoints = 64;
@@ -83,17 +94,66 @@ class Smoother {
     bool least_eta = false;  // decided for the room of the next way-point
   };
 
-  bool fail(PlanError error, int where, const char* format, ...);
+  // The room of the transition at a way-point (44), (51): on the segment before and after it.
+  struct Room {
+    double before = 0.0;
+    double after = 0.0;
+    bool fits(double xi, double eta) const {
+      return !(xi > before + kRoomTolerance) && !(eta > after + kRoomTolerance);
+    }
+  };
+  // A way-point's decision in pass 2.
+  struct Choice {
+    int index = -1;  // into turns (or spirals when spiral); 0 when straight; -1: none fits
+    int climb = -1;  // primitive-2 candidate of the segment before, -1: none
+    bool spiral = false;
+  };
+
+  bool fail(PlanError error, int where, const char* format, ...)
+      __attribute__((format(printf, 4, 5)));
+  bool fail_altitude(int segment);
+  // Validation: the library-independent checks (mission_check.hpp), then the work arrays.
   bool validate(const Mission& mission, const PlanOptions& options);
+  bool prepare_segments(const Mission& mission);
+  bool prepare_end_speeds(const Mission& mission);
+  bool prepare_speed_changes();
+  bool find_speed_change(int segment, int from, int to, const library::Maneuver** out);
+  void prepare_corners();
+  // Pass 1.
   bool evaluate_candidates();
+  void evaluate_climbs(std::size_t r);
+  void evaluate_turns(std::size_t r);
+  void evaluate_spirals(std::size_t r);
+  // Pass 2.
   bool select_compatibilized(Strategy strategy);
+  bool select_last_segment();
   bool select_corner(std::size_t r, double eta_prev, Strategy strategy, bool least_eta);
+  bool corner_room(std::size_t r, double eta_prev, Room* room);
+  Choice choose_straight(std::size_t r, const Room& room);
+  Choice choose_turn(std::size_t r, const Room& room, const Ranking& ranking);
+  Choice choose_spiral(std::size_t r, const Room& room, const Ranking& ranking);
+  bool fail_corner(std::size_t r, const Room& room);
+  void record_corner(std::size_t r, const Choice& choice, const Ranking& ranking);
+  int best_climb(int segment, double room) const;
+  // Pass 3 and the baselines.
   bool build_compatibilized(const Mission& mission);
+  bool build_segment(std::size_t r);
+  bool build_corner(int w);
   bool select_and_build_instant(const Mission& mission);
+  bool build_instant_segment(std::size_t r, double* eta_prev);
+  bool instant_climb(std::size_t r, SegmentDecision& out, int* climb);
+  bool instant_turn(std::size_t r, int* turn, double* xi_next, double* turn_time);
+  bool record_instant_turn(std::size_t r, int turn, double xi_next, double turn_time);
   bool check_cosine_support(double support);
   bool verify_end(const Mission& mission);
-  int best_climb(int segment, double room) const;
 
+  // The chain: its start (pose at W_0, hover), its end (final speed change, hover) with their
+  // decisions, the segment decisions and the coasting of a segment up to `target` (m along it).
+  bool begin_chain(const Mission& mission);
+  bool end_chain(const Mission& mission, const library::Maneuver* final_change);
+  SegmentDecision& begin_segment(std::size_t r);
+  bool coast_to(std::size_t r, double target, SegmentDecision& out);
+  PlannedPrimitive* next_primitive(Role role, double duration, int waypoint);
   bool push_trim(const library::Trim& trim, double duration, Role role, int waypoint);
   bool push_maneuver(const library::Maneuver& maneuver, Role role, int waypoint);
 

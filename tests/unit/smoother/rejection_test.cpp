@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "smoother/mission_check.hpp"
 #include "smoother/smoother.hpp"
 #include "test_support.hpp"
 
@@ -105,6 +107,35 @@ TEST(SmootherRejects, CapacitiesExceeded) {
   PlanOptions no_samples;
   no_samples.sample = false;
   EXPECT_TRUE(few_samples.plan(m, no_samples).ok);
+}
+
+// The mission's own checks come before those against the library: a 25 m/s segment (no such
+// trim) followed by a duplicate way-point, or by a reversal, is rejected for the duplicate or the
+// reversal, and check_mission finds them without a library.
+TEST(SmootherRejects, MissionChecksComeBeforeTheLibrary) {
+  Smoother s(kinematic_library(false));
+  const Case duplicate{{Vec3d(0, 0, 0), Vec3d(1000, 0, 0), Vec3d(1000, 0, 0)}, {25, 30}};
+  expect_rejected(s, duplicate, PlanError::kDuplicateWaypoint,
+                  "way-point 2 duplicates way-point 1");
+  const Case reversal{{Vec3d(0, 0, 0), Vec3d(1000, 0, 0), Vec3d(0, 0, 0)}, {25, 30}};
+  expect_rejected(s, reversal, PlanError::kReversal, "way-point 1: 180 degree reversal");
+
+  Mission m;
+  m.waypoints_ned = duplicate.waypoints;
+  m.speeds = duplicate.speeds;
+  const PlanStatus checked = check_mission(m, {}, 64);
+  EXPECT_FALSE(checked.ok);
+  EXPECT_EQ(checked.error, PlanError::kDuplicateWaypoint);
+  EXPECT_EQ(checked.waypoint, 2);
+  const std::vector<Vec3d> straight = {Vec3d(0, 0, 0), Vec3d(1000, 0, 0)};
+  const std::vector<double> unknown = {25};
+  m.waypoints_ned = straight;
+  m.speeds = unknown;
+  const PlanStatus passed = check_mission(m, {}, 64);
+  EXPECT_TRUE(passed.ok) << passed.message();
+  EXPECT_EQ(passed.error, PlanError::kNone);
+  EXPECT_EQ(passed.reason[0], '\0');
+  EXPECT_EQ(check_mission(m, {}, 1).error, PlanError::kCapacity);
 }
 
 }  // namespace
