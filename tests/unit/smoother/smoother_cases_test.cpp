@@ -2,7 +2,11 @@
 // picking different turns, the opposite turn of Fig 2, primitive 3, hover ends, baselines.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "plan_checks.hpp"
 #include "smoother/fillet.hpp"
@@ -230,13 +234,34 @@ TEST(SmootherCases, FilletArcsAreTangent) {
   const std::vector<double> speeds = {30.0, 30.0};
   std::array<FilletArc, 4> arcs;
   const FilletResult r = plan_fillet(w, speeds, deg(30), arcs);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok()) << r.reason.data();
+  EXPECT_EQ(r.reason[0], '\0');
   ASSERT_EQ(r.arcs, 1u);
   const double radius = 900.0 / (kGravity * std::tan(deg(30)));
   EXPECT_NEAR(arcs[0].radius, radius, 1e-9);
   EXPECT_NEAR((arcs[0].start - arcs[0].center).norm(), radius, 1e-9);
   EXPECT_NEAR((arcs[0].end - arcs[0].center).norm(), radius, 1e-9);
   EXPECT_NEAR(r.length, 2000.0 - 2 * radius + radius * kinematics::kPi / 2, 1e-9);
+}
+
+// The arc of a 90 degree turn at 30 m/s needs R tan 45° = 158.9 m of each segment: 100 m is
+// short by 58.9 m; a 180 degree turn has no tangent arc.
+TEST(SmootherCases, FilletRejectsOverlapsAndReversals) {
+  const std::vector<double> speeds = {30.0, 30.0};
+  std::array<FilletArc, 4> arcs;
+  const double radius = 900.0 / (kGravity * std::tan(deg(30)));
+  const std::vector<Vec3d> close = {Vec3d(0, 0, 0), Vec3d(100, 0, 0), Vec3d(100, 1000, 0)};
+  const FilletResult overlap = plan_fillet(close, speeds, deg(30), arcs);
+  EXPECT_FALSE(overlap.ok());
+  EXPECT_EQ(overlap.status, FilletStatus::kOverlap);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "overlap by %.3f m", radius - 100.0);
+  EXPECT_NE(std::string(overlap.reason.data()).find(expected), std::string::npos)
+      << overlap.reason.data();
+  const std::vector<Vec3d> back = {Vec3d(0, 0, 0), Vec3d(1000, 0, 0), Vec3d(0, 0, 0)};
+  EXPECT_EQ(plan_fillet(back, speeds, deg(30), arcs).status, FilletStatus::kReversal);
+  EXPECT_EQ(plan_fillet(close, std::vector<double>{30.0}, deg(30), arcs).status,
+            FilletStatus::kBadInput);
 }
 
 }  // namespace
