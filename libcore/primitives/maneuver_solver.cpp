@@ -84,45 +84,64 @@ ceres::Solver::Options sparse_options(const AlOptions& al) {
   return o;
 }
 
-// Solves (31)-(33) on the grid g (in: warm start, out: solution), the end node constrained by
-// (26l-26p) and, if asked, Delta chi = 0.
-GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOptions& options,
-                        const Scales& s, const RateVec& u_from, const RateVec& u_to, double psi_end,
-                        Grid& g) {
-  const int n = g.elements();
-  const std::size_t nodes = static_cast<std::size_t>(n) + 1;
-  std::vector<StateVec> xi(nodes);
-  std::vector<RateVec> eta(nodes);
-  std::vector<RateVec> eta_c(nodes - 1);
-  for (std::size_t k = 0; k < nodes; ++k) {
-    xi[k] = g.x[k].cwiseQuotient(s.x);
-    eta[k] = g.w[k].cwiseQuotient(s.w);
-    if (k + 1 < nodes) eta_c[k] = g.wc[k].cwiseQuotient(s.w);
-  }
-  double tau = g.duration / s.duration;
+// The unknowns of one grid scaled to O(1), as Ceres sees them: nodes xi, node rates eta,
+// midpoint rates eta_c, duration tau.
+struct ScaledGrid {
+  std::vector<StateVec> xi;
+  std::vector<RateVec> eta;
+  std::vector<RateVec> eta_c;
+  double tau = 0.0;
+  int n = 0;  // elements
 
-  ceres::Problem problem;
-  AugmentedLagrangian al(&problem);
+  ScaledGrid(const Grid& g, const Scales& s) : n(g.elements()) {
+    const std::size_t nodes = static_cast<std::size_t>(n) + 1;
+    xi.resize(nodes);
+    eta.resize(nodes);
+    eta_c.resize(nodes - 1);
+    for (std::size_t k = 0; k < nodes; ++k) {
+      xi[k] = g.x[k].cwiseQuotient(s.x);
+      eta[k] = g.w[k].cwiseQuotient(s.w);
+      if (k + 1 < nodes) eta_c[k] = g.wc[k].cwiseQuotient(s.w);
+    }
+    tau = g.duration / s.duration;
+  }
+  void unscale(const Scales& s, Grid& g) const {
+    for (std::size_t k = 0; k < xi.size(); ++k) {
+      g.x[k] = xi[k].cwiseProduct(s.x);
+      g.w[k] = eta[k].cwiseProduct(s.w);
+      if (k + 1 < xi.size()) g.wc[k] = eta_c[k].cwiseProduct(s.w);
+    }
+    g.duration = tau * s.duration;
+  }
+};
+
+// (31)-(33): the Hermite-Simpson defects, the cost (26a) by Simpson quadrature and the path
+// constraints (26f) at the nodes and midpoints.
+void add_transcription(const vehicle::VehicleParams& params, const ManeuverOptions& options,
+                       const Scales& s, const RateVec& u_from, const RateVec& u_to,
+                       ceres::Problem& problem, AugmentedLagrangian& al, ScaledGrid& v) {
   const vehicle::Environment& env = options.environment;
+  const int n = v.n;
+  const std::size_t nodes = v.xi.size();
   for (std::size_t k = 0; k + 1 < nodes; ++k) {
-    al.add_equality(
-        new HermiteSimpsonDefect(&params, env, s, n),
-        {xi[k].data(), eta[k].data(), xi[k + 1].data(), eta[k + 1].data(), eta_c[k].data(), &tau});
+    al.add_equality(new HermiteSimpsonDefect(&params, env, s, n),
+                    {v.xi[k].data(), v.eta[k].data(), v.xi[k + 1].data(), v.eta[k + 1].data(),
+                     v.eta_c[k].data(), &v.tau});
     // Simpson weight 4/6 of the rate term at the midpoint.
     problem.AddResidualBlock(
         new NodeQuadratureCost<kNu>(s.w, RateVec::Zero(), options.rate_reference,
                                     options.rate_weight * 2.0 / 3.0, n, 0),
-        nullptr, eta_c[k].data(), &tau);
+        nullptr, v.eta_c[k].data(), &v.tau);
     for (int j = 0; j < kNu; ++j) {
-      problem.SetParameterLowerBound(eta_c[k].data(), j, -options.max_control_rate / s.w(j));
-      problem.SetParameterUpperBound(eta_c[k].data(), j, options.max_control_rate / s.w(j));
+      problem.SetParameterLowerBound(v.eta_c[k].data(), j, -options.max_control_rate / s.w(j));
+      problem.SetParameterUpperBound(v.eta_c[k].data(), j, options.max_control_rate / s.w(j));
     }
   }
-  problem.AddResidualBlock(new DurationCost, nullptr, &tau);
+  problem.AddResidualBlock(new DurationCost, nullptr, &v.tau);
   for (std::size_t k = 0; k + 1 < nodes; ++k) {
     al.add_inequality(
         new MidpointPathConstraint(&params, env, s, n, options.n_max, options.power_margin),
-        {xi[k].data(), eta[k].data(), xi[k + 1].data(), eta[k + 1].data(), &tau});
+        {v.xi[k].data(), v.eta[k].data(), v.xi[k + 1].data(), v.eta[k + 1].data(), &v.tau});
   }
   const RateVec u_scale = s.x.tail<kNu>();
   for (std::size_t k = 1; k + 1 < nodes; ++k) {
@@ -130,20 +149,26 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
     const RateVec u_ref = (1.0 - f) * u_from + f * u_to;
     problem.AddResidualBlock(new NodeQuadratureCost<kNz>(u_scale, u_ref, options.control_reference,
                                                          options.control_weight, n, ix::kU),
-                             nullptr, xi[k].data(), &tau);
+                             nullptr, v.xi[k].data(), &v.tau);
     problem.AddResidualBlock(
         new NodeQuadratureCost<kNu>(s.w, RateVec::Zero(), options.rate_reference,
                                     options.rate_weight / 3.0, n, 0),
-        nullptr, eta[k].data(), &tau);
+        nullptr, v.eta[k].data(), &v.tau);
     al.add_inequality(new PathConstraint(&params, env, s, options.n_max, options.power_margin),
-                      {xi[k].data()});
+                      {v.xi[k].data()});
   }
-  // (26g-26k): the start node and its rate are the start trim's; (26p): w(Delta t) = 0.
-  problem.SetParameterBlockConstant(xi.front().data());
-  problem.SetParameterBlockConstant(eta.front().data());
-  problem.SetParameterBlockConstant(eta.back().data());
-  // (26l-26p) fix the end node except its position and heading; Delta chi = 0 is an AL equality
-  // on the end heading (fixing it outright makes the first coarse solves much less robust).
+}
+
+// (26g-26k): the start node and its rate are the start trim's; (26p): w(Delta t) = 0;
+// (26l-26p) fix the end node except its position and heading; Delta chi = 0 is an AL equality
+// on the end heading (fixing it outright makes the first coarse solves much less robust), and
+// so are the optional zero lateral and altitude changes.
+void add_boundary_conditions(const ManeuverOptions& options, const Scales& s, double psi_end,
+                             const Grid& g, ceres::Problem& problem, AugmentedLagrangian& al,
+                             ScaledGrid& v) {
+  problem.SetParameterBlockConstant(v.xi.front().data());
+  problem.SetParameterBlockConstant(v.eta.front().data());
+  problem.SetParameterBlockConstant(v.eta.back().data());
   std::vector<int> fixed;
   for (int i = 0; i < kNz; ++i) {
     const bool is_r = i >= ix::kR && i < ix::kR + 3;
@@ -151,45 +176,58 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
   }
   if (options.zero_track_change) {
     al.add_equality(new ComponentEquality(ix::kPsi, psi_end, s.x(ix::kPsi), s.x(ix::kPsi)),
-                    {xi.back().data()});
+                    {v.xi.back().data()});
   }
   if (options.zero_lateral_change) {
     const int y = ix::kR + 1;
-    al.add_equality(new ComponentEquality(y, g.x.front()(y), s.x(y), s.x(y)), {xi.back().data()});
+    al.add_equality(new ComponentEquality(y, g.x.front()(y), s.x(y), s.x(y)), {v.xi.back().data()});
   }
   if (options.zero_altitude_change) {
     const int z = ix::kR + 2;
-    al.add_equality(new ComponentEquality(z, g.x.front()(z), s.x(z), s.x(z)), {xi.back().data()});
+    al.add_equality(new ComponentEquality(z, g.x.front()(z), s.x(z), s.x(z)), {v.xi.back().data()});
   }
-  problem.SetManifold(xi.back().data(), new ceres::SubsetManifold(kNz, fixed));
-  // Bounds: controls and their rates (26f), pitch away from the Euler singularity, Delta t.
-  for (std::size_t k = 1; k + 1 < nodes; ++k) {
+  problem.SetManifold(v.xi.back().data(), new ceres::SubsetManifold(kNz, fixed));
+}
+
+// Bounds: controls and their rates (26f), pitch away from the Euler singularity, Delta t.
+void add_bounds(const vehicle::VehicleParams& params, const ManeuverOptions& options,
+                const Scales& s, ceres::Problem& problem, ScaledGrid& v) {
+  for (std::size_t k = 1; k + 1 < v.xi.size(); ++k) {
     for (int j = 0; j < kNu; ++j) {
       const std::size_t jj = static_cast<std::size_t>(j);
-      problem.SetParameterLowerBound(xi[k].data(), ix::kU + j,
+      problem.SetParameterLowerBound(v.xi[k].data(), ix::kU + j,
                                      params.limits.min[jj] / s.x(ix::kU + j));
-      problem.SetParameterUpperBound(xi[k].data(), ix::kU + j,
+      problem.SetParameterUpperBound(v.xi[k].data(), ix::kU + j,
                                      params.limits.max[jj] / s.x(ix::kU + j));
-      problem.SetParameterLowerBound(eta[k].data(), j, -options.max_control_rate / s.w(j));
-      problem.SetParameterUpperBound(eta[k].data(), j, options.max_control_rate / s.w(j));
+      problem.SetParameterLowerBound(v.eta[k].data(), j, -options.max_control_rate / s.w(j));
+      problem.SetParameterUpperBound(v.eta[k].data(), j, options.max_control_rate / s.w(j));
     }
-    problem.SetParameterLowerBound(xi[k].data(), ix::kTheta, -1.2 / s.x(ix::kTheta));
-    problem.SetParameterUpperBound(xi[k].data(), ix::kTheta, 1.2 / s.x(ix::kTheta));
+    problem.SetParameterLowerBound(v.xi[k].data(), ix::kTheta, -1.2 / s.x(ix::kTheta));
+    problem.SetParameterUpperBound(v.xi[k].data(), ix::kTheta, 1.2 / s.x(ix::kTheta));
   }
-  problem.SetParameterLowerBound(&tau, 0, options.min_duration / s.duration);
-  problem.SetParameterUpperBound(&tau, 0, options.max_duration / s.duration);
+  problem.SetParameterLowerBound(&v.tau, 0, options.min_duration / s.duration);
+  problem.SetParameterUpperBound(&v.tau, 0, options.max_duration / s.duration);
+}
+
+// Solves (31)-(33) on the grid g (in: warm start, out: solution), the end node constrained by
+// (26l-26p) and, if asked, Delta chi = 0.
+GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOptions& options,
+                        const Scales& s, const RateVec& u_from, const RateVec& u_to, double psi_end,
+                        Grid& g) {
+  ScaledGrid v(g, s);
+  ceres::Problem problem;
+  AugmentedLagrangian al(&problem);
+  add_transcription(params, options, s, u_from, u_to, problem, al, v);
+  add_boundary_conditions(options, s, psi_end, g, problem, al, v);
+  add_bounds(params, options, s, problem, v);
 
   GridLevel level;
-  level.elements = n;
+  level.elements = v.n;
   level.al = al.solve(options.al, sparse_options(options.al));
-  for (std::size_t k = 0; k < nodes; ++k) {
-    g.x[k] = xi[k].cwiseProduct(s.x);
-    g.w[k] = eta[k].cwiseProduct(s.w);
-    if (k + 1 < nodes) g.wc[k] = eta_c[k].cwiseProduct(s.w);
-  }
-  g.duration = tau * s.duration;
+  v.unscale(s, g);
   level.duration = g.duration;
-  level.finer_defect = max_scaled_defect(params, env, subdivide(params, env, g), s);
+  level.finer_defect =
+      max_scaled_defect(params, options.environment, subdivide(params, options.environment, g), s);
   return level;
 }
 
@@ -232,6 +270,130 @@ void describe(const vehicle::VehicleParams& params, const vehicle::Environment& 
     m->max_load_factor = std::max(m->max_load_factor, s.load_factor);
 }
 
+// What one maneuver's grid levels share.
+struct ManeuverProblem {
+  const vehicle::VehicleParams& params;
+  const ManeuverOptions& options;
+  const library::Trim& from;
+  const library::Trim& to;
+  Scales scales;
+  RateVec u_from;
+  RateVec u_to;
+};
+
+// Where the refinement ended: the final grid's level, whether the stopping rule accepted it and
+// whether the maneuver's verification is that of the final grid.
+struct RefinementEnd {
+  std::size_t final_level = 0;
+  bool accepted = false;
+  bool verified = false;
+};
+
+RefinementOptions refinement_options(const ManeuverOptions& o) {
+  return {o.max_elements, o.max_elements_verification, o.refinement_tolerance, o.duration_tolerance,
+          o.verify};
+}
+
+// The describing quantities of g and its CVODE re-simulation, into m.
+library::ManeuverVerification describe_and_verify(const ManeuverProblem& p, const Grid& g,
+                                                  library::Maneuver& m) {
+  describe(p.params, p.options.environment, g, p.from, p.to, &m);
+  return verify_maneuver(p.params, p.options.environment, g, p.to, m, p.options.verification);
+}
+
+// The fall-back (refinement.hpp): the last grid that converged in tolerance replaces g if it
+// verifies, else `end` stands.
+RefinementEnd fall_back(const ManeuverProblem& p, const Grid& good, std::size_t good_level, Grid& g,
+                        library::Maneuver& m, RefinementEnd end) {
+  const library::ManeuverVerification check = describe_and_verify(p, good, m);
+  if (!check.passed) return end;
+  g = good;
+  m.verification = check;
+  return {good_level, true, true};
+}
+
+// The refinement (the paper's robustness procedure, section IV-A): solve, ask the stopping
+// rule, verify, subdivide with a warm start, until the rule accepts, falls back or stops.
+// Bounded by the rule (refinement.hpp): at most 8 grids with the default caps.
+RefinementEnd refine(const ManeuverProblem& p, Grid& g, ManeuverSolution& out) {
+  const RefinementOptions rule = refinement_options(p.options);
+  library::Maneuver& m = out.maneuver;
+  RefinementState state;
+  Grid good;  // the last grid that converged with a finer defect in tolerance
+  std::size_t good_level = 0;
+  for (;;) {
+    const GridLevel level =
+        solve_on_grid(p.params, p.options, p.scales, p.u_from, p.u_to, p.to.attitude.psi, g);
+    out.levels.push_back(level);
+    m.report.iterations += level.al.inner_iterations;
+    m.report.outer_iterations += level.al.outer_iterations;
+    GridLevelResult result{level.elements, level.al.converged, level.duration, level.finer_defect,
+                           GridVerification::kNotRun};
+    RefinementDecision decision = decide_refinement(result, state, rule);
+    const bool verified = decision == RefinementDecision::kVerify;
+    if (verified) {
+      m.verification = describe_and_verify(p, g, m);
+      result.verification =
+          m.verification.passed ? GridVerification::kPassed : GridVerification::kFailed;
+      decision = decide_refinement(result, state, rule);
+    }
+    const RefinementEnd here{out.levels.size() - 1, decision == RefinementDecision::kAccept,
+                             verified};
+    if (decision == RefinementDecision::kAccept || decision == RefinementDecision::kStop) {
+      return here;
+    }
+    if (decision == RefinementDecision::kFallBack)
+      return fall_back(p, good, good_level, g, m, here);
+    if (converged_in_tolerance(result, rule)) {
+      good = g;
+      good_level = here.final_level;
+      state.has_fallback = true;
+    }
+    state.has_previous = true;
+    state.previous_duration = level.duration;
+    g = subdivide(p.params, p.options.environment, g);
+  }
+}
+
+// The reason of a failure, empty when the solution is ok.
+void explain(const ManeuverOptions& options, const GridLevel& last, const Grid& g, bool accepted,
+             ManeuverSolution& out) {
+  const library::ManeuverVerification& v = out.maneuver.verification;
+  std::ostringstream why;
+  if (!last.al.converged) {
+    why << last.al.message;
+  } else if (options.verify && !v.passed) {
+    why << "re-simulation outside tolerances: speed " << v.speed_error << " m/s, attitude "
+        << v.attitude_error << " rad, body rate " << v.body_rate_error << " rad/s, track "
+        << v.track_error << " rad, position " << v.position_error << " m (grid " << g.elements()
+        << " elements)";
+  } else if (!accepted) {
+    why << "grid refinement stopped at " << g.elements() << " elements: finer-grid defect "
+        << last.finer_defect << " (tolerance " << options.refinement_tolerance << ")";
+  }
+  out.reason = why.str();
+  out.ok = out.reason.empty();
+}
+
+// The solver report of the final grid, its describing quantities and verification, the status.
+void finish(const ManeuverProblem& p, const Grid& g, const RefinementEnd& end,
+            ManeuverSolution& out) {
+  library::Maneuver& m = out.maneuver;
+  const GridLevel& last = out.levels[end.final_level];
+  m.report.grid_elements = g.elements();
+  m.report.constraint_violation = last.al.violation;
+  m.report.optimality = last.al.optimality;
+  m.report.residual = max_scaled_defect(p.params, p.options.environment, g, p.scales);
+  m.report.converged = last.al.converged && end.accepted;
+  describe(p.params, p.options.environment, g, p.from, p.to, &m);
+  out.grid = g;
+  if (p.options.verify && !end.verified) {
+    m.verification =
+        verify_maneuver(p.params, p.options.environment, g, p.to, m, p.options.verification);
+  }
+  explain(p.options, last, g, end.accepted, out);
+}
+
 }  // namespace
 
 ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const library::Trim& from,
@@ -252,111 +414,17 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
   const double altitude = from.condition.altitude;
   const double dt0 =
       options.initial_duration > 0.0 ? options.initial_duration : estimated_duration(from, to);
-  const Scales s = make_scales(from, to, dt0);
-  const StateVec x0 = trim_state(from, altitude);
-  const StateVec x1 = trim_state(to, altitude);
-  const RateVec u_from = controls_vec(from.controls);
-  const RateVec u_to = controls_vec(to.controls);
-  Grid g = initial_grid(x0, x1, from, to, std::max(1, options.initial_elements), dt0,
-                        options.max_control_rate);
-
-  // Refinement (the paper's robustness procedure): solve, subdivide, warm start, until the grid
-  // is fine enough (AL converged, finer-grid defect <= tolerance, Delta t settled). The CVODE
-  // re-simulation then judges the grid: a failed verification refines further while the cap
-  // allows. At the cap a converged, settled solution whose finer-grid defect stays above the
-  // tolerance (a steep model feature, e.g. the tail entering the rotor wake) is accepted only
-  // if it verifies. A failed verification, or a converged solution whose Delta t has not
-  // settled at the cap, may refine past max_elements, up to max_elements_verification. Bounded: at
-  // most log2(max_elements_verification / initial_elements) + 1 grids.
-  bool refined = false;
-  bool verified = false;
-  Grid good;  // the last grid that converged with a finer defect in tolerance
-  std::size_t good_level = 0;
-  bool have_good = false;
-  for (;;) {
-    const GridLevel level = solve_on_grid(params, options, s, u_from, u_to, to.attitude.psi, g);
-    const bool duration_settled =
-        !out.levels.empty() && std::abs(level.duration - out.levels.back().duration) <=
-                                   options.duration_tolerance * level.duration;
-    out.levels.push_back(level);
-    m.report.iterations += level.al.inner_iterations;
-    m.report.outer_iterations += level.al.outer_iterations;
-    if (level.al.converged && level.finer_defect <= options.refinement_tolerance) {
-      good = g;
-      good_level = out.levels.size() - 1;
-      have_good = true;
-    }
-    const bool at_cap = 2 * g.elements() > options.max_elements;
-    const bool fine_enough = level.al.converged && duration_settled &&
-                             level.finer_defect <= options.refinement_tolerance;
-    const bool capped = at_cap && level.al.converged && duration_settled;
-    if (fine_enough || capped) {
-      if (!options.verify) {
-        refined = fine_enough;
-        break;
-      }
-      describe(params, options.environment, g, from, to, &m);
-      m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
-      verified = true;
-      const bool verification_cap = 2 * g.elements() > options.max_elements_verification;
-      if (m.verification.passed || verification_cap) {
-        refined = m.verification.passed;
-        break;
-      }
-      g = subdivide(params, options.environment, g);
-      verified = false;
-      continue;
-    }
-    // At the cap a converged solution not yet accepted (Delta t still moving) also gets the
-    // refinements up to max_elements_verification.
-    if (at_cap && (!level.al.converged || 2 * g.elements() > options.max_elements_verification)) {
-      break;
-    }
-    g = subdivide(params, options.environment, g);
-    verified = false;
-  }
-  std::size_t final_level = out.levels.size() - 1;
-  // A finer grid that did not converge (the solution changed character there, e.g. a path
-  // constraint became active) falls back to the last grid that converged with its finer defect
-  // in tolerance, if that one verifies: its Delta t may still move by more than 1 %.
-  if (!refined && options.verify && have_good && !out.levels.back().al.converged) {
-    describe(params, options.environment, good, from, to, &m);
-    const library::ManeuverVerification check =
-        verify_maneuver(params, options.environment, good, to, m, options.verification);
-    if (check.passed) {
-      g = good;
-      final_level = good_level;
-      m.verification = check;
-      verified = true;
-      refined = true;
-    }
-  }
-  const GridLevel& last = out.levels[final_level];
-  m.report.grid_elements = g.elements();
-  m.report.constraint_violation = last.al.violation;
-  m.report.optimality = last.al.optimality;
-  m.report.residual = max_scaled_defect(params, options.environment, g, s);
-  m.report.converged = last.al.converged && refined;
-  describe(params, options.environment, g, from, to, &m);
-  out.grid = g;
-  if (options.verify && !verified) {
-    m.verification = verify_maneuver(params, options.environment, g, to, m, options.verification);
-  }
-  std::ostringstream why;
-  if (!last.al.converged) {
-    why << last.al.message;
-  } else if (options.verify && !m.verification.passed) {
-    why << "re-simulation outside tolerances: speed " << m.verification.speed_error
-        << " m/s, attitude " << m.verification.attitude_error << " rad, body rate "
-        << m.verification.body_rate_error << " rad/s, track " << m.verification.track_error
-        << " rad, position " << m.verification.position_error << " m (grid " << g.elements()
-        << " elements)";
-  } else if (!refined) {
-    why << "grid refinement stopped at " << g.elements() << " elements: finer-grid defect "
-        << last.finer_defect << " (tolerance " << options.refinement_tolerance << ")";
-  }
-  out.reason = why.str();
-  out.ok = out.reason.empty();
+  const ManeuverProblem problem{params,
+                                options,
+                                from,
+                                to,
+                                make_scales(from, to, dt0),
+                                controls_vec(from.controls),
+                                controls_vec(to.controls)};
+  Grid g = initial_grid(trim_state(from, altitude), trim_state(to, altitude), from, to,
+                        std::max(1, options.initial_elements), dt0, options.max_control_rate);
+  const RefinementEnd end = refine(problem, g, out);
+  finish(problem, g, end, out);
   return out;
 }
 

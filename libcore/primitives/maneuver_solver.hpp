@@ -9,6 +9,7 @@
 
 #include "library/motion_library.hpp"
 #include "primitives/augmented_lagrangian.hpp"
+#include "primitives/refinement.hpp"
 #include "primitives/transcription.hpp"
 #include "primitives/verification.hpp"
 #include "vehicle/model.hpp"
@@ -38,17 +39,13 @@ struct ManeuverOptions {
   double max_duration = 30.0;
   double initial_duration = 0.0;  // s, 0: estimated from the two trims
   int initial_elements = 2;
-  int max_elements = 128;
-  int max_elements_verification = 256;  // a failed verification refines up to this grid
-  // Refinement stop: the solution re-evaluated on the uniformly subdivided grid has a max scaled
-  // defect <= refinement_tolerance, and Delta t changed by <= duration_tolerance (relative)
-  // from the previous grid; then the CVODE verification, which refines further on failure.
-  // At max_elements a converged, settled solution above the defect tolerance is accepted only
-  // when it verifies (solve_maneuver).
-  double refinement_tolerance = 0.005;
-  double duration_tolerance = 1e-2;
+  // The refinement's stopping rule and its caps: refinement.hpp.
+  int max_elements = RefinementOptions{}.max_elements;
+  int max_elements_verification = RefinementOptions{}.max_elements_verification;
+  double refinement_tolerance = RefinementOptions{}.refinement_tolerance;
+  double duration_tolerance = RefinementOptions{}.duration_tolerance;
   AlOptions al = default_al();
-  bool verify = true;
+  bool verify = RefinementOptions{}.verify;
   VerificationOptions verification;
 
   static AlOptions default_al() {

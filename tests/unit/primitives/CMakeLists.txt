@@ -1,7 +1,7 @@
 # Unit tests of libcore/primitives against independent references: the model evaluated
 # directly, the Newton trim of libcore/vehicle, finite differences, re-evaluated load factors.
 add_executable(helix_test_primitives trim_solver_test.cpp transcription_test.cpp maneuver_test.cpp
-  augmented_lagrangian_test.cpp)
+  augmented_lagrangian_test.cpp refinement_test.cpp)
 target_link_libraries(helix_test_primitives PRIVATE helix_primitives GTest::gtest_main helix_warnings)
 target_compile_definitions(helix_test_primitives PRIVATE
   HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data")
