@@ -80,7 +80,7 @@ EditOutcome add_maneuver(library::MotionLibrary& lib,
   if (auto check = check_add_maneuver(lib, m.from_trim, m.to_trim); check.status != Status::kDone) {
     return check;
   }
-  if (!solution.ok) {
+  if (!solution.ok()) {
     return outcome(Status::kFailed, library::kNoId, "maneuver not solved: " + solution.reason);
   }
   if (!m.verification.passed) {

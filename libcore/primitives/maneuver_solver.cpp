@@ -355,24 +355,28 @@ RefinementEnd refine(const ManeuverProblem& p, Grid& g, ManeuverSolution& out) {
   }
 }
 
-// The reason of a failure, empty when the solution is ok.
+// The status and its reason.
 void explain(const ManeuverOptions& options, const GridLevel& last, const Grid& g, bool accepted,
              ManeuverSolution& out) {
   const library::ManeuverVerification& v = out.maneuver.verification;
   std::ostringstream why;
   if (!last.al.converged) {
+    out.status = ManeuverStatus::kNotConverged;
     why << last.al.message;
   } else if (options.verify && !v.passed) {
+    out.status = ManeuverStatus::kNotVerified;
     why << "re-simulation outside tolerances: speed " << v.speed_error << " m/s, attitude "
         << v.attitude_error << " rad, body rate " << v.body_rate_error << " rad/s, track "
         << v.track_error << " rad, position " << v.position_error << " m (grid " << g.elements()
         << " elements)";
   } else if (!accepted) {
+    out.status = ManeuverStatus::kNotRefined;
     why << "grid refinement stopped at " << g.elements() << " elements: finer-grid defect "
         << last.finer_defect << " (tolerance " << options.refinement_tolerance << ")";
+  } else {
+    out.status = ManeuverStatus::kConverged;
   }
   out.reason = why.str();
-  out.ok = out.reason.empty();
 }
 
 // The solver report of the final grid, its describing quantities and verification, the status.
@@ -408,6 +412,7 @@ ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const libr
     std::ostringstream why;
     why << "trim load factor " << std::max(from.load_factor, to.load_factor)
         << " exceeds the maneuver limit n_max " << options.n_max << " (infeasible at an end)";
+    out.status = ManeuverStatus::kInvalidRequest;
     out.reason = why.str();
     return out;
   }

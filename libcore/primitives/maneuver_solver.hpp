@@ -67,12 +67,21 @@ struct GridLevel {
   AlResult al;
 };
 
+enum class ManeuverStatus {
+  kConverged,       // accepted by the stopping rule on the final grid, verified when asked
+  kNotConverged,    // the augmented Lagrangian did not converge on the final grid
+  kNotVerified,     // converged, but the CVODE re-simulation ends outside the tolerances
+  kNotRefined,      // converged (and verified), but refinement stopped short of the rule
+  kInvalidRequest,  // an end trim's load factor exceeds n_max: infeasible at that end
+};
+
 struct ManeuverSolution {
-  bool ok = false;     // converged on the final grid (and verified when asked)
-  std::string reason;  // why not
+  ManeuverStatus status = ManeuverStatus::kNotConverged;
+  std::string reason;  // why not; empty when ok()
   library::Maneuver maneuver;
   Grid grid;  // the final transcription (unscaled)
   std::vector<GridLevel> levels;
+  bool ok() const { return status == ManeuverStatus::kConverged; }
 };
 
 ManeuverSolution solve_maneuver(const vehicle::VehicleParams& params, const library::Trim& from,

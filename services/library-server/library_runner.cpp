@@ -109,7 +109,7 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
       solution =
           builder::solve_maneuver_spec(params, definition, find(specs[i].from), find(specs[i].to));
     } catch (const std::exception& error) {
-      solution.ok = false;
+      solution.status = primitives::ManeuverStatus::kNotConverged;
       solution.reason = error.what();
     }
     solution.maneuver.report.solve_time = seconds_since(t0);
@@ -118,11 +118,11 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
     e.index = i + 1;
     e.total = specs.size();
     e.name = specs[i].from + "->" + specs[i].to;
-    e.ok = solution.ok;
+    e.ok = solution.ok();
     e.reason = solution.reason;
     e.report = solution.maneuver.report;
     e.verification = solution.maneuver.verification;
-    if (solution.ok) {
+    if (solution.ok()) {
       maneuvers[i] = std::move(solution.maneuver);
     }
     report(e);

@@ -64,7 +64,7 @@ void BM_ManeuverLevelToTurn30(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
   const library::Maneuver& m = s.maneuver;
-  state.counters["ok"] = s.ok;
+  state.counters["ok"] = s.ok();
   state.counters["dt_s"] = m.duration;
   state.counters["N"] = m.report.grid_elements;
   state.counters["outer"] = m.report.outer_iterations;

@@ -191,7 +191,7 @@ TEST(ManeuverSpec, LevelToTurnKeepsAltitudeAndTrack) {
   const auto turn = hb::solve_trim_spec(params, def, 1);
   ASSERT_TRUE(level.ok() && turn.ok());
   const auto m = hb::solve_maneuver_spec(params, def, level.trim, turn.trim);
-  ASSERT_TRUE(m.ok) << m.reason;
+  ASSERT_TRUE(m.ok()) << m.reason;
   EXPECT_LT(std::abs(m.maneuver.delta_r_local.z()), 1e-3);
   EXPECT_LT(std::abs(m.maneuver.delta_chi), 1e-3);
   EXPECT_TRUE(m.maneuver.verification.passed);

@@ -64,7 +64,7 @@ double model_load_factor(const library::ManeuverSample& m) {
 
 TEST(Maneuver, TrimToItselfIsTrivial) {
   const ManeuverSolution s = solve_maneuver(lynx(), level30(), level30(), coarse());
-  ASSERT_TRUE(s.ok) << s.reason;
+  ASSERT_TRUE(s.ok()) << s.reason;
   EXPECT_LE(s.maneuver.duration, coarse().min_duration + 1e-6);
   for (const library::ManeuverSample& m : s.maneuver.samples) {
     EXPECT_NEAR(m.controls.a1, level30().controls.a1, 1e-6);
@@ -79,7 +79,7 @@ TEST(Maneuver, LevelToTurnConvergesWithNullTrackChange) {
   const ManeuverSolution& s = level_to_turn();
   const library::Maneuver& m = s.maneuver;
   std::printf("level->turn: ok %d dt %.4f s N %d outer %d inner %d viol %.2e opt %.2e n_max %.3f\n",
-              s.ok, m.duration, m.report.grid_elements, m.report.outer_iterations,
+              s.ok(), m.duration, m.report.grid_elements, m.report.outer_iterations,
               m.report.iterations, m.report.constraint_violation, m.report.optimality,
               m.max_load_factor);
   for (const GridLevel& l : s.levels)
@@ -143,7 +143,8 @@ TEST(Maneuver, LoadFactorLimitBelowAnEndTrimIsRefused) {
   ManeuverOptions o = coarse();
   o.n_max = 1.1;
   const ManeuverSolution s = solve_maneuver(lynx(), level30(), turn30(), o);
-  EXPECT_FALSE(s.ok);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.status, ManeuverStatus::kInvalidRequest);
   EXPECT_NE(s.reason.find("load factor"), std::string::npos) << s.reason;
 }
 
@@ -177,10 +178,10 @@ TEST(Maneuver, DefaultGridReSimulationMatchesTheArrivalTrim) {
   std::printf(
       "default: ok %d N %d dt %.4f outer %d inner %d viol %.2e | speed %.3e att %.3e "
       "rate %.3e track %.3e pos %.3e\n",
-      s.ok, s.grid.elements(), s.maneuver.duration, s.maneuver.report.outer_iterations,
+      s.ok(), s.grid.elements(), s.maneuver.duration, s.maneuver.report.outer_iterations,
       s.maneuver.report.iterations, s.maneuver.report.constraint_violation, v.speed_error,
       v.attitude_error, v.body_rate_error, v.track_error, v.position_error);
-  ASSERT_TRUE(s.ok) << s.reason;
+  ASSERT_TRUE(s.ok()) << s.reason;
   const VerificationTolerances tol;
   EXPECT_LE(v.speed_error, tol.speed);
   EXPECT_LE(v.attitude_error, tol.attitude);
