@@ -17,14 +17,7 @@ namespace helix::primitives {
 namespace {
 
 StateVec trim_state(const library::Trim& t, double altitude) {
-  vehicle::State<double> x;
-  x.v_body = t.v_body;
-  x.omega_body = t.omega_body;
-  x.phi = t.attitude.phi;
-  x.theta = t.attitude.theta;
-  x.psi = t.attitude.psi;
-  x.r_ned = kinematics::Vec3<double>(0.0, 0.0, -altitude);
-  return pack(x, t.controls);
+  return pack(t.state(altitude), t.controls);
 }
 
 RateVec controls_vec(const vehicle::Controls<double>& u) {
@@ -239,7 +232,7 @@ library::ManeuverSample sample_of(const vehicle::VehicleParams& params,
   m.r_local = x.segment<3>(ix::kR) - r0;
   m.v_body = x.segment<3>(ix::kV);
   m.omega_body = x.segment<3>(ix::kOmega);
-  m.attitude = kinematics::Euler321<double>{x(ix::kPsi), x(ix::kTheta), x(ix::kPhi)};
+  m.attitude = state_of(x.data()).attitude;
   m.controls = controls_of(x.data());
   m.load_factor = path_outputs(params, env, x, false).load_factor;
   return m;
@@ -252,9 +245,7 @@ void describe(const vehicle::VehicleParams& params, const vehicle::Environment& 
   const StateVec& xe = g.x.back();
   m->duration = g.duration;
   m->delta_r_local = xe.segment<3>(ix::kR) - r0;
-  const kinematics::Mat3<double> alpha_end = kinematics::dcm_from_euler321(
-      kinematics::Euler321<double>{xe(ix::kPsi), xe(ix::kTheta), xe(ix::kPhi)});
-  m->delta_rotation = alpha_end * from.alpha().transpose();
+  m->delta_rotation = state_of(xe.data()).alpha() * from.alpha().transpose();
   m->delta_chi = kinematics::wrap_angle(xe(ix::kPsi) - to.attitude.psi);
   m->samples.clear();
   const double h = g.duration / g.elements();
@@ -327,7 +318,7 @@ RefinementEnd refine(const ManeuverProblem& p, Grid& g, ManeuverSolution& out) {
     out.levels.push_back(level);
     m.report.iterations += level.al.inner_iterations;
     m.report.outer_iterations += level.al.outer_iterations;
-    GridLevelResult result{level.elements, level.al.converged, level.duration, level.finer_defect,
+    GridLevelResult result{level.elements, level.al.ok(), level.duration, level.finer_defect,
                            GridVerification::kNotRun};
     RefinementDecision decision = decide_refinement(result, state, rule);
     const bool verified = decision == RefinementDecision::kVerify;
@@ -360,9 +351,9 @@ void explain(const ManeuverOptions& options, const GridLevel& last, const Grid& 
              ManeuverSolution& out) {
   const library::ManeuverVerification& v = out.maneuver.verification;
   std::ostringstream why;
-  if (!last.al.converged) {
+  if (!last.al.ok()) {
     out.status = ManeuverStatus::kNotConverged;
-    why << last.al.message;
+    why << last.al.reason;
   } else if (options.verify && !v.passed) {
     out.status = ManeuverStatus::kNotVerified;
     why << "re-simulation outside tolerances: speed " << v.speed_error << " m/s, attitude "
@@ -388,7 +379,7 @@ void finish(const ManeuverProblem& p, const Grid& g, const RefinementEnd& end,
   m.report.constraint_violation = last.al.violation;
   m.report.optimality = last.al.optimality;
   m.report.residual = max_scaled_defect(p.params, p.options.environment, g, p.scales);
-  m.report.converged = last.al.converged && end.accepted;
+  m.report.converged = last.al.ok() && end.accepted;
   describe(p.params, p.options.environment, g, p.from, p.to, &m);
   out.grid = g;
   if (p.options.verify && !end.verified) {

@@ -85,7 +85,7 @@ PlanStatus check_mission(const Mission& mission, const PlanOptions& options,
                         mission.speeds.size(), n - 1);
   }
   const PlanStatus options_status = check_options(mission, options);
-  if (!options_status.ok) return options_status;
+  if (!options_status.ok()) return options_status;
   return check_geometry(mission.waypoints_ned);
 }
 

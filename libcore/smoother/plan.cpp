@@ -79,7 +79,7 @@ const char* to_string(PlanningMode mode) {
 
 PlanStatus plan_success() {
   PlanStatus status;
-  status.ok = true;
+  status.error = PlanError::kNone;
   return status;
 }
 

@@ -96,13 +96,13 @@ const PlanStatus& Smoother::plan(const Mission& mission, const PlanOptions& opti
     }
     n_samples_ = static_cast<std::size_t>(count);
   }
-  status_.ok = true;
+  status_.error = PlanError::kNone;
   return status_;
 }
 
 bool Smoother::validate(const Mission& mission, const PlanOptions& options) {
   const PlanStatus checked = check_mission(mission, options, capacities_.max_waypoints);
-  if (!checked.ok) {
+  if (!checked.ok()) {
     status_ = checked;
     return false;
   }

@@ -26,9 +26,10 @@ void expect_rejected(Smoother& smoother, const Case& c, PlanError error, const s
   m.speeds = c.speeds;
   m.initial_speed = c.initial_speed;
   const PlanStatus& status = smoother.plan(m, options);
-  EXPECT_FALSE(status.ok);
-  EXPECT_EQ(status.error, error) << status.message();
-  EXPECT_NE(std::string(status.message()).find(words), std::string::npos) << status.message();
+  EXPECT_FALSE(status.ok());
+  EXPECT_EQ(status.error, error) << status.reason.data();
+  EXPECT_NE(std::string(status.reason.data()).find(words), std::string::npos)
+      << status.reason.data();
   EXPECT_TRUE(smoother.primitives().empty());
   EXPECT_TRUE(smoother.samples().empty());
 }
@@ -106,7 +107,7 @@ TEST(SmootherRejects, CapacitiesExceeded) {
   m.speeds = four.speeds;
   PlanOptions no_samples;
   no_samples.sample = false;
-  EXPECT_TRUE(few_samples.plan(m, no_samples).ok);
+  EXPECT_TRUE(few_samples.plan(m, no_samples).ok());
 }
 
 // The mission's own checks come before those against the library: a 25 m/s segment (no such
@@ -124,7 +125,7 @@ TEST(SmootherRejects, MissionChecksComeBeforeTheLibrary) {
   m.waypoints_ned = duplicate.waypoints;
   m.speeds = duplicate.speeds;
   const PlanStatus checked = check_mission(m, {}, 64);
-  EXPECT_FALSE(checked.ok);
+  EXPECT_FALSE(checked.ok());
   EXPECT_EQ(checked.error, PlanError::kDuplicateWaypoint);
   EXPECT_EQ(checked.waypoint, 2);
   const std::vector<Vec3d> straight = {Vec3d(0, 0, 0), Vec3d(1000, 0, 0)};
@@ -132,7 +133,7 @@ TEST(SmootherRejects, MissionChecksComeBeforeTheLibrary) {
   m.waypoints_ned = straight;
   m.speeds = unknown;
   const PlanStatus passed = check_mission(m, {}, 64);
-  EXPECT_TRUE(passed.ok) << passed.message();
+  EXPECT_TRUE(passed.ok()) << passed.reason.data();
   EXPECT_EQ(passed.error, PlanError::kNone);
   EXPECT_EQ(passed.reason[0], '\0');
   EXPECT_EQ(check_mission(m, {}, 1).error, PlanError::kCapacity);
