@@ -12,11 +12,13 @@ add_library(helix_smoother STATIC
   climb_primitive.cpp
   spiral_primitive.cpp
   plan.cpp
+  mission_check.cpp
   smoother.cpp
   sampler.cpp
   baselines.cpp
   fillet.cpp
-  mission_file.cpp)
+  mission_file.cpp
+  sized_plan.cpp)
 target_include_directories(helix_smoother PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_smoother PUBLIC helix_library helix_kinematics Eigen3::Eigen yaml-cpp
                                      PRIVATE helix_config helix_warnings)
