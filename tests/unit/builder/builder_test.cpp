@@ -203,7 +203,7 @@ TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
                  "power_required is nan");
 
   helix::primitives::ManeuverSolution hold;
-  hold.ok = true;
+  hold.status = helix::primitives::ManeuverStatus::kConverged;
   hold.maneuver.from_trim = 1;
   hold.maneuver.to_trim = 1;
   hold.maneuver.duration = 1.0;
