@@ -66,7 +66,9 @@ struct PlannedPrimitive {
   double start_time = 0.0;                      // s
   double duration = 0.0;                        // s: the coasting time of a trim, Δt of a maneuver
   Vec3d r_ned_entry = Vec3d::Zero();            // m
-  double chi_entry = 0.0;                       // rad, track at entry
+  double chi_entry = 0.0;                       // rad, track at entry (not wrapped)
+  Vec3d r_ned_exit = Vec3d::Zero();             // m: (20c) for a trim, (27) for a maneuver
+  double chi_exit = 0.0;  // rad, track at exit (not wrapped): chi_entry + turned (20c) / Δχ (29)
   int waypoint = -1;  // the way-point (turn, spiral) or segment start (coast, climb, speed change)
 };
 
@@ -113,6 +115,12 @@ struct WaypointDecision {
   int candidates_feasible = 0;  // that fit the room checks (44)
   int first_primitive = -1;
   int primitive_count = 0;
+
+  // The strategy's measure of the transition: t_AD or t_AF in s for minimum time, J_dist =
+  // xi^2 + eta^2 in m^2 for minimum deviation (section III-A).
+  double cost() const {
+    return strategy == Strategy::kMinimumDeviation ? xi * xi + eta * eta : transition_time;
+  }
 };
 
 // The decisions on segment W_r -> W_{r+1}.

@@ -65,6 +65,7 @@ const PlanStatus& Smoother::plan(const Mission& mission, const PlanOptions& opti
   n_primitives_ = 0;
   n_samples_ = 0;
   total_time_ = 0.0;
+  max_load_factor_ = std::numeric_limits<double>::quiet_NaN();
   strategy_ = options.strategy;
   if (!validate(mission, options)) return status_;
   bool ok = false;
@@ -94,6 +95,9 @@ const PlanStatus& Smoother::plan(const Mission& mission, const PlanOptions& opti
       return status_;
     }
     n_samples_ = static_cast<std::size_t>(count);
+    max_load_factor_ = 0.0;
+    for (const GoalSample& g : samples())
+      max_load_factor_ = std::max(max_load_factor_, g.load_factor);
   }
   status_.ok = true;
   return status_;
@@ -495,6 +499,8 @@ bool Smoother::push_trim(const library::Trim& trim, double duration, Role role, 
              kinematics::rotation_integral_about_down(turned) * trim.v_ned() * duration;
   pose_chi_ += turned;
   pose_t_ += duration;
+  p.r_ned_exit = pose_r_;
+  p.chi_exit = pose_chi_;
   return true;
 }
 
@@ -518,6 +524,8 @@ bool Smoother::push_maneuver(const library::Maneuver& maneuver, Role role, int w
   pose_r_ += kinematics::rotation_about_down(pose_chi_) * maneuver.delta_r_local;
   pose_chi_ += maneuver.delta_chi;
   pose_t_ += maneuver.duration;
+  p.r_ned_exit = pose_r_;
+  p.chi_exit = pose_chi_;
   return true;
 }
 

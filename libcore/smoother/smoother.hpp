@@ -51,6 +51,8 @@ class Smoother {
   }
   std::span<const GoalSample> samples() const { return {samples_.data(), n_samples_}; }
   double total_time() const { return total_time_; }
+  // The largest load factor of the goal samples; NaN when the plan was not sampled.
+  double max_load_factor() const { return max_load_factor_; }
   const LibraryIndex& index() const { return index_; }
   const Capacities& capacities() const { return capacities_; }
 
@@ -124,6 +126,7 @@ class Smoother {
   std::size_t n_primitives_ = 0;
   std::size_t n_samples_ = 0;
   double total_time_ = 0.0;
+  double max_load_factor_ = 0.0;
   // Pose of the chain while building: position, track, time.
   Vec3d pose_r_ = Vec3d::Zero();
   double pose_chi_ = 0.0;

@@ -108,6 +108,7 @@ nlohmann::json plan_json(const sm::Smoother& smoother, const sm::MissionFile& fi
           {"strategy", sm::to_string(options.strategy)},
           {"ok", true},
           {"total_time", smoother.total_time()},
+          {"max_load_factor", smoother.max_load_factor()},
           {"decisions", decisions},
           {"segments", segments},
           {"primitives", primitives},
@@ -149,11 +150,9 @@ void print_text(const sm::Smoother& smoother, const sm::MissionFile& file,
               << p.r_ned_entry.z() << std::setw(12) << deg(kinematics::wrap_angle(p.chi_entry))
               << "  " << (trim ? p.trim->name : p.maneuver->name) << '\n';
   }
-  double n_max = 0.0;
-  for (const sm::GoalSample& s : smoother.samples()) n_max = std::max(n_max, s.load_factor);
   std::cout << "\n"
             << smoother.samples().size() << " goal samples every " << options.sample_period
-            << " s; max load factor " << n_max << "\n";
+            << " s; max load factor " << smoother.max_load_factor() << "\n";
 }
 
 void run_plan(const PlanCommandOptions& o) {

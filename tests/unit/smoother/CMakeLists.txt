@@ -10,7 +10,8 @@ add_executable(helix_test_smoother
   smoother_cases_test.cpp
   rejection_test.cpp
   allocation_test.cpp
-  mission_file_test.cpp)
+  mission_file_test.cpp
+  plan_result_test.cpp)
 target_link_libraries(helix_test_smoother PRIVATE helix_smoother helix_allocation_counter GTest::gtest_main
   helix_warnings)
 target_compile_definitions(helix_test_smoother PRIVATE
