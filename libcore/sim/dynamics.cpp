@@ -52,6 +52,11 @@ vehicle::State<double> air_relative(const vehicle::State<double>& inertial,
   return air;
 }
 
+Vec3 specific_force_body(const kinematics::Mat3<double>& alpha, const Vec3& accel_ned,
+                         double gravity) {
+  return alpha.transpose() * (accel_ned - Vec3(0.0, 0.0, gravity));
+}
+
 bool Dynamics::operator()(const double* x, double* x_dot) const {
   StateVector state;
   for (int i = 0; i < kStateSize; ++i) state[i] = x[i];

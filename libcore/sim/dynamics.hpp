@@ -37,6 +37,12 @@ Vec3 wind_body(const vehicle::State<double>& state, const StepInputs& inputs);
 vehicle::State<double> air_relative(const vehicle::State<double>& inertial,
                                     const StepInputs& inputs);
 
+// The specific force f = s_aero / m (eq 4), body axes, of a vehicle at attitude alpha (a^E =
+// alpha a^B) whose CG accelerates at accel_ned: (1a) in NED, m a = s_aero + m g e3, gives
+// f_body = alpha^T (accel_ned - g e3). What an accelerometer reads; the load factor is |f| / g.
+Vec3 specific_force_body(const kinematics::Mat3<double>& alpha, const Vec3& accel_ned,
+                         double gravity);
+
 // x_dot = f(x, inputs). With w_body the wind in body axes, (1a) m (v_dot + omega x v) = s and the
 // model's air-relative form give v_dot = model.v_dot(v_air) - omega x w_body, and (2) gives
 // r_dot = alpha v = model.r_dot(v_air) + alpha w_body; omega_dot and the Euler rates are

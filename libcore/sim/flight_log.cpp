@@ -1,4 +1,4 @@
-#include "flight_log.hpp"
+#include "sim/flight_log.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,8 +6,9 @@
 #include <sstream>
 
 #include "kinematics/euler.hpp"
+#include "sim/dynamics.hpp"
 
-namespace helix::sim_service {
+namespace helix::sim {
 
 namespace {
 
@@ -19,7 +20,7 @@ kinematics::Mat3<double> alpha_of(double phi, double theta, double psi) {
 
 }  // namespace
 
-FlightLogRow to_log_row(const sim::Truth& truth) {
+FlightLogRow to_log_row(const Truth& truth) {
   FlightLogRow row;
   row.t = truth.time;
   row.r_ned = truth.state.r_ned;
@@ -32,9 +33,9 @@ FlightLogRow to_log_row(const sim::Truth& truth) {
   return row;
 }
 
-sim::Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint64_t step,
-                    double gravity) {
-  sim::Truth truth;
+Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint64_t step,
+               double gravity) {
+  Truth truth;
   truth.step = step;
   truth.time = row.t;
   truth.state.r_ned = row.r_ned;
@@ -47,11 +48,11 @@ sim::Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::
   truth.velocity_ned = row.v_ned;
   truth.air_velocity_body = truth.state.v_body;
   truth.airspeed = row.v_ned.norm();
-  sim::Vec3 accel_ned = sim::Vec3::Zero();
+  Vec3 accel_ned = Vec3::Zero();
   if (previous != nullptr && row.t > previous->t) {
     accel_ned = (row.v_ned - previous->v_ned) / (row.t - previous->t);
   }
-  truth.specific_force_body = alpha.transpose() * (accel_ned - sim::Vec3(0.0, 0.0, gravity));
+  truth.specific_force_body = specific_force_body(alpha, accel_ned, gravity);
   truth.load_factor = truth.specific_force_body.norm() / gravity;
   truth.actuators = row.controls;
   return truth;
@@ -140,12 +141,12 @@ std::vector<FlightLogRow> read_flight_log(const std::string& path) {
     }
     FlightLogRow r;
     r.t = v[0];
-    r.r_ned = sim::Vec3(v[1], v[2], v[3]);
-    r.v_ned = sim::Vec3(v[4], v[5], v[6]);
+    r.r_ned = Vec3(v[1], v[2], v[3]);
+    r.v_ned = Vec3(v[4], v[5], v[6]);
     r.phi = v[7];
     r.theta = v[8];
     r.psi = v[9];
-    r.omega_body = sim::Vec3(v[10], v[11], v[12]);
+    r.omega_body = Vec3(v[10], v[11], v[12]);
     r.controls = {v[13], v[14], v[15], v[16]};
     if (!rows.empty() && r.t <= rows.back().t) {
       throw FlightLogError(where + "t must increase");
@@ -161,4 +162,4 @@ std::vector<FlightLogRow> read_flight_log(const std::string& path) {
   return rows;
 }
 
-}  // namespace helix::sim_service
+}  // namespace helix::sim

@@ -9,17 +9,17 @@
 
 #include "sim/truth.hpp"
 
-namespace helix::sim_service {
+namespace helix::sim {
 
 inline constexpr const char* kFlightLogHeader =
     "t,r_n,r_e,r_d,v_n,v_e,v_d,phi,theta,psi,p,q,r,a1,b1,theta0_mr,theta0_tr";
 
 struct FlightLogRow {
   double t = 0.0;  // s
-  sim::Vec3 r_ned = sim::Vec3::Zero();
-  sim::Vec3 v_ned = sim::Vec3::Zero();
+  Vec3 r_ned = Vec3::Zero();
+  Vec3 v_ned = Vec3::Zero();
   double phi = 0.0, theta = 0.0, psi = 0.0;
-  sim::Vec3 omega_body = sim::Vec3::Zero();
+  Vec3 omega_body = Vec3::Zero();
   vehicle::Controls<double> controls;  // at the rotors (after the actuators)
 };
 
@@ -27,12 +27,12 @@ struct FlightLogError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-FlightLogRow to_log_row(const sim::Truth& truth);
+FlightLogRow to_log_row(const Truth& truth);
 
 // A truth rebuilt from logged rows: the state and the controls as logged; v_body = alpha^T v_ned;
 // the specific force from the velocity difference to `previous` (none: gravity only); no wind.
-sim::Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint64_t step,
-                    double gravity);
+Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint64_t step,
+               double gravity);
 
 class FlightLogWriter {
  public:
@@ -48,4 +48,4 @@ class FlightLogWriter {
 // values, time not increasing).
 std::vector<FlightLogRow> read_flight_log(const std::string& path);
 
-}  // namespace helix::sim_service
+}  // namespace helix::sim

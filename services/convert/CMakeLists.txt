@@ -1,4 +1,15 @@
-# IDL <-> libcore conversions, one place per pair of types (architecture.md).
-add_library(helix_convert STATIC library_convert.cpp)
+# IDL <-> libcore conversions, one file per pair of type families (architecture.md); the only
+# code that knows both the topic contract and libcore. Unit tests: tests/unit/convert.
+# helix_convert: the building blocks (common.idl) and the motion library (library.idl).
+add_library(helix_convert STATIC common_convert.cpp library_convert.cpp)
 target_include_directories(helix_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix_convert PUBLIC helix_idl helix_library PRIVATE helix_warnings)
+
+# helix_plan_convert: path requests and planned trajectories (planning.idl) <-> libcore/smoother.
+add_library(helix_plan_convert STATIC mission_convert.cpp plan_convert.cpp)
+target_link_libraries(helix_plan_convert PUBLIC helix_convert helix_smoother PRIVATE helix_warnings)
+
+# helix_vehicle_convert: truth, sensor samples (vehicle.idl), the sim clock and health (sim.idl,
+# health.idl) <-> libcore/sim.
+add_library(helix_vehicle_convert STATIC vehicle_convert.cpp sim_convert.cpp)
+target_link_libraries(helix_vehicle_convert PUBLIC helix_convert helix_sim PRIVATE helix_warnings)

@@ -2,8 +2,11 @@
 // libcore's Eigen and kinematics types.
 #pragma once
 
+#include <string>
+
 #include "common.h"
 #include "kinematics/euler.hpp"
+#include "kinematics/geodesy.hpp"
 #include "kinematics/types.hpp"
 #include "vehicle/model.hpp"
 
@@ -70,5 +73,26 @@ inline kinematics::Mat3<double> from_idl(const helix::Matrix3& m) {
   }
   return out;
 }
+
+inline helix::GeodeticPoint to_idl(const kinematics::Geodetic<double>& p) {
+  helix::GeodeticPoint out;
+  out.latitude(p.latitude);
+  out.longitude(p.longitude);
+  out.altitude(p.altitude);
+  return out;
+}
+
+inline kinematics::Geodetic<double> from_idl(const helix::GeodeticPoint& p) {
+  return {p.latitude(), p.longitude(), p.altitude()};
+}
+
+// Seconds on the run's time base as a contract Time, to the nearest nanosecond
+// ({-1, 750000000} = -0.25 s), and back.
+helix::Time to_idl_time(double seconds);
+double from_idl_time(const helix::Time& t);
+
+// A string<64> field value: throws std::invalid_argument naming `what` unless 1..64 characters
+// (0..64 with `allow_empty`). The generated setters would cut a longer string silently.
+void check_bounded(const std::string& text, const std::string& what, bool allow_empty = false);
 
 }  // namespace helix::convert

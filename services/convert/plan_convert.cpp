@@ -1,24 +1,23 @@
 #include "plan_convert.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 
 #include "common_convert.hpp"
-#include "helix_dds/wall_clock.hpp"
-#include "kinematics/track.hpp"
 
 namespace helix::convert {
 
 namespace {
 
-helix::PlannedTrajectory echo(const helix::PathRequest& r) {
+// The overloads below would hide those of helix::convert (common_convert.hpp).
+using convert::to_idl;
+
+helix::PlannedTrajectory echo(const helix::PathRequest& r, const helix::Time& stamp) {
   helix::PlannedTrajectory out;
   out.schema_version(helix::SCHEMA_VERSION);
   out.vehicle_id(r.vehicle_id());
   out.requester(r.requester());
   out.request_id(r.request_id());
-  out.stamp(helix::dds::wall_clock_now());
+  out.stamp(stamp);
   out.library_id(r.library_id());
   out.strategy(r.strategy());
   out.planning_mode(r.planning_mode());
@@ -52,172 +51,131 @@ helix::SmoothingAction action_of(const smoother::WaypointDecision& d, helix::Pla
   return helix::SMOOTHING_ACTION_NONE;
 }
 
+helix::PlannedPrimitive to_idl(const smoother::PlannedPrimitive& p) {
+  helix::PlannedPrimitive out;
+  const bool trim = p.kind == smoother::PrimitiveKind::kTrim;
+  out.primitive_kind(trim ? helix::PRIMITIVE_KIND_TRIM : helix::PRIMITIVE_KIND_MANEUVER);
+  out.primitive_id(p.id);
+  out.start_time(p.start_time);
+  out.duration(p.duration);
+  out.coasting_time(trim ? p.duration : 0.0);
+  out.entry_r_ned(to_idl(p.r_ned_entry));
+  out.entry_chi(p.chi_entry);
+  out.exit_r_ned(to_idl(p.r_ned_exit));
+  out.exit_chi(p.chi_exit);
+  out.waypoint_index(static_cast<uint32_t>(std::max(p.waypoint, 0)));
+  std::string note = smoother::to_string(p.role);
+  note += trim ? " trim " : " maneuver ";
+  note += trim ? (p.trim != nullptr ? p.trim->name : "")
+               : (p.maneuver != nullptr ? p.maneuver->name : "");
+  out.note(note);
+  return out;
+}
+
+// The decision at way-point w: its trims, then per primitive a maneuver id or a coasting time.
+helix::WaypointDecision to_idl(const smoother::WaypointDecision& d, std::size_t w,
+                               std::span<const smoother::PlannedPrimitive> primitives,
+                               helix::PlanningMode mode) {
+  helix::WaypointDecision out;
+  out.waypoint_index(static_cast<uint32_t>(w));
+  out.action(action_of(d, mode));
+  out.delta_chi(d.delta_chi_requested);
+  out.applied_delta_chi(d.delta_chi_flown);
+  out.xi(d.xi);
+  out.eta(d.eta);
+  out.duration(d.transition_time);
+  out.cost(d.cost());
+  out.candidates_evaluated(static_cast<uint32_t>(d.candidates_evaluated));
+  out.candidates_feasible(static_cast<uint32_t>(d.candidates_feasible));
+  for (std::uint32_t id : {d.turn_trim, d.second_trim}) {
+    if (id != library::kNoId) {
+      out.trim_ids().push_back(id);
+    }
+  }
+  for (int k = 0; k < d.primitive_count; ++k) {
+    const auto& p = primitives[static_cast<std::size_t>(d.first_primitive + k)];
+    if (p.kind == smoother::PrimitiveKind::kManeuver) {
+      out.maneuver_ids().push_back(p.id);
+    } else {
+      out.coasting_times().push_back(p.duration);
+    }
+  }
+  out.first_primitive_index(static_cast<uint32_t>(std::max(d.first_primitive, 0)));
+  out.primitive_count(static_cast<uint32_t>(d.primitive_count));
+  out.note(std::string(smoother::to_string(d.action)) + ": " + smoother::to_string(d.why) + " (" +
+           smoother::to_string(d.strategy) + ")");
+  return out;
+}
+
+// Primitive 2 on segment g (W_g -> W_{g+1}) as a CLIMB decision at its end way-point.
+helix::WaypointDecision climb_to_idl(const smoother::SegmentDecision& s, std::size_t g) {
+  helix::WaypointDecision out;
+  out.waypoint_index(static_cast<uint32_t>(g + 1));
+  out.action(helix::SMOOTHING_ACTION_CLIMB);
+  out.delta_z(s.delta_z);
+  out.duration(s.climb_time);
+  out.candidates_evaluated(static_cast<uint32_t>(s.climb_candidates_evaluated));
+  out.candidates_feasible(static_cast<uint32_t>(s.climb_candidates_feasible));
+  out.trim_ids().push_back(s.climb_trim);
+  out.note("climb on segment " + std::to_string(g) + " ending at W_" + std::to_string(g + 1));
+  return out;
+}
+
+helix::GoalSample to_idl(const smoother::GoalSample& g) {
+  helix::GoalSample out;
+  out.t(g.t);
+  out.r_ned(to_idl(g.r_ned));
+  out.v_ned(to_idl(g.v_ned));
+  out.v_body(to_idl(g.v_body));
+  out.omega_body(to_idl(g.omega_body));
+  out.attitude(to_idl(g.attitude));
+  out.controls(to_idl(g.controls));
+  out.load_factor(g.load_factor);
+  out.primitive_index(static_cast<uint32_t>(std::max(g.primitive, 0)));
+  return out;
+}
+
 }  // namespace
 
-smoother::Mission mission_from_idl(const helix::PathRequest& r, MissionBuffers& buffers) {
-  buffers.waypoints.clear();
-  buffers.speeds.clear();
-  for (const auto& w : r.waypoints_ned()) {
-    buffers.waypoints.push_back(from_idl(w));
-  }
-  buffers.speeds.assign(r.segment_speeds().begin(), r.segment_speeds().end());
-  smoother::Mission mission;
-  mission.waypoints_ned = buffers.waypoints;
-  mission.speeds = buffers.speeds;
-  if (r.initial_speed() >= 0.0) {
-    mission.initial_speed = r.initial_speed();
-  }
-  if (r.final_speed() >= 0.0) {
-    mission.final_speed = r.final_speed();
-  }
-  mission.hover_start = r.hover_at_start();
-  mission.hover_end = r.hover_at_end();
-  return mission;
-}
-
-smoother::PlanOptions options_from_idl(const helix::PathRequest& r) {
-  smoother::PlanOptions options;
-  options.strategy = r.strategy() == helix::SMOOTHING_STRATEGY_MIN_DEVIATION
-                         ? smoother::Strategy::kMinimumDeviation
-                         : smoother::Strategy::kMinimumTime;
-  switch (r.planning_mode()) {
-    case helix::PLANNING_MODE_INSTANT_SWITCH:
-      options.mode = smoother::PlanningMode::kInstantSwitch;
-      break;
-    case helix::PLANNING_MODE_COSINE_INTERPOLATION:
-      options.mode = smoother::PlanningMode::kCosineInterpolation;
-      options.cosine_support = r.cosine_support();
-      break;
-    default:
-      options.mode = smoother::PlanningMode::kCompatibilized;
-  }
-  options.sample_period = r.sample_period();
-  options.sample = true;
-  return options;
-}
-
-helix::PlannedTrajectory rejection(const helix::PathRequest& r, const std::string& reason) {
-  auto out = echo(r);
+helix::PlannedTrajectory rejection(const helix::PathRequest& r, const std::string& reason,
+                                   const helix::Time& stamp) {
+  auto out = echo(r, stamp);
   out.status(helix::PLAN_STATUS_REJECTED);
   out.reason(reason);
   return out;
 }
 
 helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother::Smoother& s,
-                                     const library::MotionLibrary& lib, double compute_time) {
-  if (!s.status().ok) {
-    auto out = rejection(r, s.status().message());
-    out.library_id(lib.library_id);
-    out.library_revision(lib.revision);
-    out.compute_time(compute_time);
-    return out;
-  }
-  auto out = echo(r);
-  out.status(helix::PLAN_STATUS_ACCEPTED);
+                                     const library::MotionLibrary& lib, double compute_time,
+                                     const helix::Time& stamp) {
+  auto out = s.status().ok ? echo(r, stamp) : rejection(r, s.status().message(), stamp);
   out.library_id(lib.library_id);
   out.library_revision(lib.revision);
   out.compute_time(compute_time);
-  out.total_duration(s.total_time());
-
-  const auto samples = s.samples();
-  const auto primitives = s.primitives();
-  for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const auto& p = primitives[i];
-    helix::PlannedPrimitive q;
-    const bool trim = p.kind == smoother::PrimitiveKind::kTrim;
-    q.primitive_kind(trim ? helix::PRIMITIVE_KIND_TRIM : helix::PRIMITIVE_KIND_MANEUVER);
-    q.primitive_id(p.id);
-    q.start_time(p.start_time);
-    q.duration(p.duration);
-    q.coasting_time(trim ? p.duration : 0.0);
-    q.entry_r_ned(to_idl(p.r_ned_entry));
-    q.entry_chi(p.chi_entry);
-    if (i + 1 < primitives.size()) {
-      q.exit_r_ned(to_idl(primitives[i + 1].r_ned_entry));
-      q.exit_chi(primitives[i + 1].chi_entry);
-    } else if (!samples.empty()) {
-      q.exit_r_ned(to_idl(samples.back().r_ned));
-      q.exit_chi(kinematics::track_angle(samples.back().v_ned));
-    }
-    q.waypoint_index(static_cast<uint32_t>(std::max(p.waypoint, 0)));
-    std::string note = smoother::to_string(p.role);
-    note += trim ? " trim " : " maneuver ";
-    note += trim ? (p.trim != nullptr ? p.trim->name : "")
-                 : (p.maneuver != nullptr ? p.maneuver->name : "");
-    q.note(note);
-    out.primitives().push_back(q);
+  if (!s.status().ok) {
+    return out;
   }
-
+  out.status(helix::PLAN_STATUS_ACCEPTED);
+  out.total_duration(s.total_time());
+  const auto primitives = s.primitives();
+  for (const auto& p : primitives) {
+    out.primitives().push_back(to_idl(p));
+  }
   const auto decisions = s.decisions();
   for (std::size_t w = 0; w < decisions.size(); ++w) {
-    const auto& d = decisions[w];
-    helix::WaypointDecision q;
-    q.waypoint_index(static_cast<uint32_t>(w));
-    q.action(action_of(d, r.planning_mode()));
-    q.delta_chi(d.delta_chi_requested);
-    q.applied_delta_chi(d.delta_chi_flown);
-    q.xi(d.xi);
-    q.eta(d.eta);
-    q.duration(d.transition_time);
-    q.cost(d.strategy == smoother::Strategy::kMinimumDeviation ? d.xi * d.xi + d.eta * d.eta
-                                                               : d.transition_time);
-    q.candidates_evaluated(static_cast<uint32_t>(d.candidates_evaluated));
-    q.candidates_feasible(static_cast<uint32_t>(d.candidates_feasible));
-    if (d.turn_trim != library::kNoId) {
-      q.trim_ids().push_back(d.turn_trim);
-    }
-    if (d.second_trim != library::kNoId) {
-      q.trim_ids().push_back(d.second_trim);
-    }
-    for (int k = 0; k < d.primitive_count; ++k) {
-      const auto& p = primitives[static_cast<std::size_t>(d.first_primitive + k)];
-      if (p.kind == smoother::PrimitiveKind::kManeuver) {
-        q.maneuver_ids().push_back(p.id);
-      } else {
-        q.coasting_times().push_back(p.duration);
-      }
-    }
-    q.first_primitive_index(static_cast<uint32_t>(std::max(d.first_primitive, 0)));
-    q.primitive_count(static_cast<uint32_t>(d.primitive_count));
-    q.note(std::string(smoother::to_string(d.action)) + ": " + smoother::to_string(d.why) + " (" +
-           smoother::to_string(d.strategy) + ")");
-    out.decisions().push_back(q);
+    out.decisions().push_back(to_idl(decisions[w], w, primitives, r.planning_mode()));
   }
   const auto segments = s.segments();
   for (std::size_t g = 0; g < segments.size(); ++g) {
-    const auto& seg = segments[g];
-    if (seg.climb_trim == library::kNoId) {
-      continue;
+    if (segments[g].climb_trim != library::kNoId) {
+      out.decisions().push_back(climb_to_idl(segments[g], g));
     }
-    helix::WaypointDecision q;
-    q.waypoint_index(static_cast<uint32_t>(g + 1));
-    q.action(helix::SMOOTHING_ACTION_CLIMB);
-    q.delta_z(seg.delta_z);
-    q.duration(seg.climb_time);
-    q.candidates_evaluated(static_cast<uint32_t>(seg.climb_candidates_evaluated));
-    q.candidates_feasible(static_cast<uint32_t>(seg.climb_candidates_feasible));
-    q.trim_ids().push_back(seg.climb_trim);
-    q.note("climb on segment " + std::to_string(g) + " ending at W_" + std::to_string(g + 1));
-    out.decisions().push_back(q);
   }
-
-  double max_n = 0.0;
-  out.samples().reserve(samples.size());
-  for (const auto& g : samples) {
-    helix::GoalSample q;
-    q.t(g.t);
-    q.r_ned(to_idl(g.r_ned));
-    q.v_ned(to_idl(g.v_ned));
-    q.v_body(to_idl(g.v_body));
-    q.omega_body(to_idl(g.omega_body));
-    q.attitude(to_idl(g.attitude));
-    q.controls(to_idl(g.controls));
-    q.load_factor(g.load_factor);
-    q.primitive_index(static_cast<uint32_t>(std::max(g.primitive, 0)));
-    max_n = std::max(max_n, g.load_factor);
-    out.samples().push_back(q);
+  out.samples().reserve(s.samples().size());
+  for (const auto& g : s.samples()) {
+    out.samples().push_back(to_idl(g));
   }
-  out.max_load_factor(max_n);
+  out.max_load_factor(s.max_load_factor());
   return out;
 }
 

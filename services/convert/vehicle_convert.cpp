@@ -1,26 +1,36 @@
-#include "sim_convert.hpp"
+#include "vehicle_convert.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <stdexcept>
+#include <Eigen/Geometry>
+#include <limits>
 
 #include "common_convert.hpp"
-#include "helix_dds/wall_clock.hpp"
 #include "kinematics/euler.hpp"
+#include "kinematics/geodesy.hpp"
 #include "vehicle/atmosphere.hpp"
 
 namespace helix::convert {
 
 namespace {
 
-constexpr double kEarthRadius = 6378137.0;         // m, WGS-84 semi-major axis (flat-earth offsets)
-constexpr int kGnssSatellites = 12;                // simulated constellation in view
-constexpr double kIsaSeaLevelPressure = 101325.0;  // Pa
-constexpr double kIsaPressureExponent = 5.255876;  // g / (R L)
+constexpr int kGnssSatellites = 12;  // simulated constellation in view
 
 kinematics::Mat3<double> alpha_of(const vehicle::State<double>& s) {
   return kinematics::dcm_from_euler321(kinematics::Euler321<double>{s.psi, s.theta, s.phi});
+}
+
+// alpha as the contract's unit quaternion, scalar part >= 0.
+helix::Quaternion quaternion_of(const kinematics::Mat3<double>& alpha) {
+  Eigen::Quaterniond q(alpha);
+  q.normalize();
+  if (q.w() < 0.0) {
+    q.coeffs() = -q.coeffs();
+  }
+  helix::Quaternion out;
+  out.w(q.w());
+  out.x(q.x());
+  out.y(q.y());
+  out.z(q.z());
+  return out;
 }
 
 template <class Sample>
@@ -33,29 +43,16 @@ void fill_header(Sample& out, const std::string& vehicle_id, double time, std::u
   out.sequence_number(sequence);
 }
 
+template <class Out, class Sample>
+Out header_of(const Sample& s) {
+  Out out;
+  out.step = s.sim_step();
+  out.time = from_idl_time(s.stamp());
+  out.valid = true;
+  return out;
+}
+
 }  // namespace
-
-helix::Time to_idl_time(double seconds) {
-  helix::Time t;
-  const double whole = std::floor(seconds);
-  auto nanosec = static_cast<std::int64_t>(std::llround((seconds - whole) * 1e9));
-  auto sec = static_cast<std::int64_t>(whole);
-  if (nanosec >= 1000000000) {
-    nanosec -= 1000000000;
-    sec += 1;
-  }
-  t.sec(static_cast<std::int32_t>(sec));
-  t.nanosec(static_cast<std::uint32_t>(nanosec));
-  return t;
-}
-
-double from_idl_time(const helix::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
-
-void check_bounded(const std::string& text, const std::string& what) {
-  if (text.empty() || text.size() > 64) {
-    throw std::invalid_argument(what + " '" + text + "' must be 1 to 64 characters");
-  }
-}
 
 helix::VehicleState to_idl(const sim::Truth& truth, const std::string& vehicle_id) {
   helix::VehicleState out;
@@ -69,21 +66,32 @@ helix::VehicleState to_idl(const sim::Truth& truth, const std::string& vehicle_i
   out.v_body(to_idl(s.v_body));
   out.omega_body(to_idl(s.omega_body));
   out.attitude(to_idl(kinematics::Euler321<double>{s.psi, s.theta, s.phi}));
-  Eigen::Quaterniond q(alpha_of(s));
-  q.normalize();
-  if (q.w() < 0.0) {
-    q.coeffs() = -q.coeffs();
-  }
-  helix::Quaternion qi;
-  qi.w(q.w());
-  qi.x(q.x());
-  qi.y(q.y());
-  qi.z(q.z());
-  out.attitude_quaternion(qi);
+  out.attitude_quaternion(quaternion_of(alpha_of(s)));
   out.controls(to_idl(truth.actuators));
   out.load_factor(truth.load_factor);
   out.specific_force_body(to_idl(truth.specific_force_body));
   out.wind_ned(to_idl(truth.wind_ned));
+  return out;
+}
+
+sim::Truth from_idl(const helix::VehicleState& state) {
+  sim::Truth out;
+  out.step = state.sim_step();
+  out.time = from_idl_time(state.stamp());
+  const kinematics::Euler321<double> attitude = from_idl(state.attitude());
+  out.state.r_ned = from_idl(state.r_ned());
+  out.state.v_body = from_idl(state.v_body());
+  out.state.omega_body = from_idl(state.omega_body());
+  out.state.phi = attitude.phi;
+  out.state.theta = attitude.theta;
+  out.state.psi = attitude.psi;
+  out.velocity_ned = from_idl(state.v_ned());
+  out.wind_ned = from_idl(state.wind_ned());
+  out.air_velocity_body = out.state.v_body - alpha_of(out.state).transpose() * out.wind_ned;
+  out.airspeed = out.air_velocity_body.norm();
+  out.specific_force_body = from_idl(state.specific_force_body());
+  out.load_factor = state.load_factor();
+  out.actuators = from_idl(state.controls());
   return out;
 }
 
@@ -104,12 +112,7 @@ helix::GnssSample to_idl(const sim::GnssSample& s, const std::string& vehicle_id
   out.fix_type(helix::GNSS_FIX_TYPE_3D);
   out.satellites(kGnssSatellites);
   out.origin(origin);
-  helix::GeodeticPoint fix;
-  fix.latitude(origin.latitude() + s.position_ned.x() / kEarthRadius);
-  fix.longitude(origin.longitude() +
-                s.position_ned.y() / (kEarthRadius * std::cos(origin.latitude())));
-  fix.altitude(origin.altitude() - s.position_ned.z());
-  out.geodetic(fix);
+  out.geodetic(to_idl(kinematics::geodetic_from_ned(s.position_ned, from_idl(origin))));
   out.r_ned(to_idl(s.position_ned));
   out.v_ned(to_idl(s.velocity_ned));
   out.r_ned_sigma(to_idl(config.position.noise_sd));
@@ -137,27 +140,38 @@ helix::AirDataSample to_idl(const sim::AirDataSample& s, const std::string& vehi
   out.airspeed_valid(true);
   out.airspeed(s.airspeed);
   out.baro_altitude(s.baro_altitude);
-  // ISA troposphere at the measured (pressure) altitude.
-  const double ratio =
-      1.0 - vehicle::kIsaLapseRate / vehicle::kIsaSeaLevelTemperature * s.baro_altitude;
-  out.static_pressure(kIsaSeaLevelPressure * std::pow(std::max(ratio, 0.0), kIsaPressureExponent));
-  out.temperature(vehicle::kIsaSeaLevelTemperature * ratio + temperature_offset);
+  out.static_pressure(vehicle::isa_pressure(s.baro_altitude));
+  out.temperature(vehicle::isa_temperature(s.baro_altitude, temperature_offset));
   return out;
 }
 
-helix::SimClock to_idl_clock(const sim::StepOutput& out, const std::string& run_id,
-                             double step_period, bool lock_step, helix::SimRunState state) {
-  helix::SimClock clock;
-  clock.schema_version(helix::SCHEMA_VERSION);
-  clock.run_id(run_id);
-  clock.step(out.step);
-  clock.stamp(to_idl_time(out.time));
-  clock.step_period(step_period);
-  clock.lock_step(lock_step);
-  clock.real_time_factor(lock_step ? 0.0 : 1.0);
-  clock.state(state);
-  clock.wall_stamp(helix::dds::wall_clock_now());
-  return clock;
+sim::ImuSample from_idl(const helix::ImuSample& s) {
+  auto out = header_of<sim::ImuSample>(s);
+  out.specific_force_body = from_idl(s.specific_force_body());
+  out.angular_rate_body = from_idl(s.omega_body());
+  return out;
+}
+
+sim::GnssSample from_idl(const helix::GnssSample& s) {
+  auto out = header_of<sim::GnssSample>(s);
+  out.valid = s.fix_type() != helix::GNSS_FIX_TYPE_NONE;
+  out.position_ned = from_idl(s.r_ned());
+  out.velocity_ned = from_idl(s.v_ned());
+  return out;
+}
+
+sim::HeadingSample from_idl(const helix::HeadingSample& s) {
+  auto out = header_of<sim::HeadingSample>(s);
+  out.valid = s.heading_valid();
+  out.heading = s.heading();
+  return out;
+}
+
+sim::AirDataSample from_idl(const helix::AirDataSample& s) {
+  auto out = header_of<sim::AirDataSample>(s);
+  out.airspeed = s.airspeed_valid() ? s.airspeed() : std::numeric_limits<double>::quiet_NaN();
+  out.baro_altitude = s.baro_altitude();
+  return out;
 }
 
 }  // namespace helix::convert

@@ -1,27 +1,23 @@
-// libcore sim -> IDL: truth and sensor samples as the vehicle contract (idl/vehicle.idl, sim.idl)
-// carries them; the one place where helix-sim and helix-replay fill topic samples.
+// The vehicle contract (idl/vehicle.idl) <-> libcore/sim: the truth as VehicleState and the
+// sensor samples, the one place where helix-sim and helix-replay fill (and the estimator will
+// read) these topics. Fields the IDL carries beyond libcore are derived here: the attitude
+// quaternion, the GNSS fix on WGS-84, the sensors' accuracies from their configuration, the ISA
+// static pressure and temperature.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "sim.h"
-#include "sim/sim_config.hpp"
-#include "sim/simulator.hpp"
+#include "sim/sensors.hpp"
+#include "sim/truth.hpp"
 #include "vehicle.h"
 
 namespace helix::convert {
 
-// Seconds on the run's time base as a contract Time ({-1, 750000000} = -0.25 s).
-helix::Time to_idl_time(double seconds);
-double from_idl_time(const helix::Time& t);
-// CLOCK_REALTIME now (wall_stamp fields).
-helix::Time wall_now();
-
-// A string<64> field value: throws std::invalid_argument naming `what` unless 1..64 characters.
-void check_bounded(const std::string& text, const std::string& what);
-
 helix::VehicleState to_idl(const sim::Truth& truth, const std::string& vehicle_id);
+// The truth a VehicleState carries; air_velocity_body = v_body - alpha^T wind_ned and the
+// airspeed are derived (VehicleState has neither).
+sim::Truth from_idl(const helix::VehicleState& state);
 
 // Sensor samples; `sequence` is the writer's per-topic counter. Accuracies (sigma fields) come
 // from the sensor configuration; the GNSS fix is placed on WGS-84 flat-earth around `origin`.
@@ -32,10 +28,17 @@ helix::GnssSample to_idl(const sim::GnssSample& s, const std::string& vehicle_id
                          const helix::GeodeticPoint& origin);
 helix::HeadingSample to_idl(const sim::HeadingSample& s, const std::string& vehicle_id,
                             std::uint64_t sequence, const sim::HeadingConfig& config);
+// Static pressure and temperature of the ISA (offset by `temperature_offset`, K) at the
+// measured pressure altitude.
 helix::AirDataSample to_idl(const sim::AirDataSample& s, const std::string& vehicle_id,
                             std::uint64_t sequence, double temperature_offset);
 
-helix::SimClock to_idl_clock(const sim::StepOutput& out, const std::string& run_id,
-                             double step_period, bool lock_step, helix::SimRunState state);
+// The measurements a sample carries. `valid` (a sample was released) is true, except for a GNSS
+// sample without a fix and a heading sample without a heading; an air-data sample whose airspeed
+// is not valid reads NaN for it (the baro altitude always is).
+sim::ImuSample from_idl(const helix::ImuSample& s);
+sim::GnssSample from_idl(const helix::GnssSample& s);
+sim::HeadingSample from_idl(const helix::HeadingSample& s);
+sim::AirDataSample from_idl(const helix::AirDataSample& s);
 
 }  // namespace helix::convert

@@ -1,19 +1,14 @@
 # helix-sim (the simulated vehicle on the contract's topics) and helix-replay (a flight log
 # played on the same topics: the stand-in for a real-vehicle bridge).
-add_library(helix_sim_service STATIC sim_convert.cpp flight_log.cpp)
-target_include_directories(helix_sim_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_sim_service PUBLIC helix_sim helix_convert helix_idl helix_dds
-  PRIVATE helix_warnings)
-
 add_executable(helix-sim main.cpp)
-target_link_libraries(helix-sim PRIVATE helix_sim_service helix_sim helix_dds helix_convert
-  helix_vehicle helix_warnings)
+target_link_libraries(helix-sim PRIVATE helix_vehicle_convert helix_sim helix_dds helix_vehicle
+  helix_warnings)
 target_compile_definitions(helix-sim PRIVATE
   HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}"
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")
 
 add_executable(helix-replay replay_main.cpp)
-target_link_libraries(helix-replay PRIVATE helix_sim_service helix_sim helix_dds helix_convert
-  helix_vehicle helix_warnings)
+target_link_libraries(helix-replay PRIVATE helix_vehicle_convert helix_sim helix_dds helix_vehicle
+  helix_warnings)
 
 install(TARGETS helix-sim helix-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

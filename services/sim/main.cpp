@@ -12,18 +12,19 @@
 
 #include "common_convert.hpp"
 #include "controlPubSubTypes.h"
-#include "flight_log.hpp"
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/shutdown.hpp"
-#include "sim/command_status.hpp"
+#include "helix_dds/wall_clock.hpp"
+#include "sim/flight_log.hpp"
 #include "sim/simulator.hpp"
 #include "simPubSubTypes.h"
 #include "sim_convert.hpp"
 #include "vehicle/trim.hpp"
 #include "vehicle/vehicle_file.hpp"
 #include "vehiclePubSubTypes.h"
+#include "vehicle_convert.hpp"
 
 namespace {
 
@@ -181,41 +182,33 @@ class SimService {
                                         sim_->config().environment.temperature_offset));
     }
     clock_writer_.write(hc::to_idl_clock(out, run_id(), sim_->step_period(), lock_step_,
-                                         helix::SIM_RUN_STATE_RUNNING));
+                                         helix::SIM_RUN_STATE_RUNNING, hd::wall_clock_now()));
     if (recorder_) {
-      recorder_->write(helix::sim_service::to_log_row(out.truth));
+      recorder_->write(helix::sim::to_log_row(out.truth));
     }
     report(out);
   }
 
-  // Health: ERROR once the integration failed, DEGRADED once a command was clamped or held;
-  // a changed reason is sent at most once a second (the beat itself runs at 1 Hz).
+  // Health (hc::health_of); a changed reason is sent at most once a second (the beat itself
+  // runs at 1 Hz).
   void report(const helix::sim::StepOutput& out) {
-    helix::HealthState state = helix::HEALTH_STATE_OK;
-    std::string reason;
-    if (!out.ok) {
-      state = helix::HEALTH_STATE_ERROR;
-      reason = "integration failed: " + out.error;
-    } else if (out.commands.any_issue()) {
-      state = helix::HEALTH_STATE_DEGRADED;
-      reason = "command " + helix::sim::describe(out.commands);
-    }
+    const hc::SimHealth health = hc::health_of(out);
     const auto now = Clock::now();
-    if (state != health_state_ ||
-        (reason != health_reason_ && now - health_sent_ >= std::chrono::seconds(1))) {
-      health_.set_state(state, reason);
-      if (state != health_state_ && !reason.empty()) {
-        std::cerr << "helix-sim: " << reason << std::endl;
+    if (health.state != health_state_ ||
+        (health.reason != health_reason_ && now - health_sent_ >= std::chrono::seconds(1))) {
+      health_.set_state(health.state, health.reason);
+      if (health.state != health_state_ && !health.reason.empty()) {
+        std::cerr << "helix-sim: " << health.reason << std::endl;
       }
-      health_state_ = state;
-      health_reason_ = reason;
+      health_state_ = health.state;
+      health_reason_ = health.reason;
       health_sent_ = now;
     }
   }
 
   void finish() {
     clock_writer_.write(hc::to_idl_clock(sim_->output(), run_id(), sim_->step_period(), lock_step_,
-                                         helix::SIM_RUN_STATE_FINISHED));
+                                         helix::SIM_RUN_STATE_FINISHED, hd::wall_clock_now()));
     clock_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
     state_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
   }
@@ -242,7 +235,7 @@ class SimService {
   hd::Writer<helix::AirDataSamplePubSubType> air_data_writer_;
   hd::Writer<helix::SimClockPubSubType> clock_writer_;
   hd::Reader<helix::ActuatorCommandPubSubType> command_reader_;
-  std::optional<helix::sim_service::FlightLogWriter> recorder_;
+  std::optional<helix::sim::FlightLogWriter> recorder_;
   helix::GeodeticPoint origin_;
   std::uint64_t imu_seq_ = 0, gnss_seq_ = 0, heading_seq_ = 0, air_data_seq_ = 0;
   helix::HealthState health_state_ = helix::HEALTH_STATE_STARTING;

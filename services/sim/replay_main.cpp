@@ -5,20 +5,20 @@
 #include <iostream>
 #include <thread>
 
-#include "flight_log.hpp"
+#include "common_convert.hpp"
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/shutdown.hpp"
-#include "sim_convert.hpp"
+#include "sim/flight_log.hpp"
 #include "vehicle/atmosphere.hpp"
 #include "vehiclePubSubTypes.h"
+#include "vehicle_convert.hpp"
 
 namespace {
 
 namespace hd = helix::dds;
 namespace hc = helix::convert;
-namespace hs = helix::sim_service;
 using Clock = std::chrono::steady_clock;
 
 struct Options {
@@ -31,7 +31,7 @@ struct Options {
 
 class Replay {
  public:
-  Replay(const Options& options, std::vector<hs::FlightLogRow> rows)
+  Replay(const Options& options, std::vector<helix::sim::FlightLogRow> rows)
       : options_(options),
         rows_(std::move(rows)),
         participant_(hd::participant_options(options.dds, "helix-replay/" + options.vehicle_id)),
@@ -69,8 +69,8 @@ class Replay {
       std::this_thread::sleep_until(
           start + std::chrono::duration_cast<Clock::duration>(
                       std::chrono::duration<double>((row.t - t0) / options_.rate_factor)));
-      publish(
-          hs::to_truth(row, i > 0 ? &rows_[i - 1] : nullptr, 0, helix::vehicle::kStandardGravity));
+      publish(helix::sim::to_truth(row, i > 0 ? &rows_[i - 1] : nullptr, 0,
+                                   helix::vehicle::kStandardGravity));
       ++sent;
     }
     state_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
@@ -99,7 +99,7 @@ class Replay {
   }
 
   Options options_;
-  std::vector<hs::FlightLogRow> rows_;
+  std::vector<helix::sim::FlightLogRow> rows_;
   hd::Participant participant_;
   hd::HealthReporter health_;
   hd::Writer<helix::VehicleStatePubSubType> state_writer_;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     hc::check_bounded(options.vehicle_id, "--vehicle-id");
-    auto rows = hs::read_flight_log(options.log);
+    auto rows = helix::sim::read_flight_log(options.log);
     Replay replay(options, std::move(rows));
     return replay.run();
   } catch (const CLI::ParseError& e) {

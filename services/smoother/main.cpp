@@ -10,14 +10,17 @@
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "helix_dds/wall_clock.hpp"
 #include "libraryPubSubTypes.h"
 #include "library_convert.hpp"
+#include "mission_convert.hpp"
 #include "plan_convert.hpp"
 #include "planningPubSubTypes.h"
 
 namespace {
 
 namespace hd = helix::dds;
+namespace hc = helix::convert;
 
 struct Options {
   hd::DdsCliOptions dds;
@@ -33,10 +36,7 @@ class SmootherService {
         health_(participant_, "helix-smoother", ""),
         library_reader_(participant_, helix::TOPIC_MOTION_LIBRARY),
         request_reader_(participant_, helix::TOPIC_PATH_REQUEST),
-        plan_writer_(participant_, helix::TOPIC_PLANNED_TRAJECTORY) {
-    buffers_.waypoints.reserve(options.capacities.max_waypoints);
-    buffers_.speeds.reserve(options.capacities.max_waypoints);
-  }
+        plan_writer_(participant_, helix::TOPIC_PLANNED_TRAJECTORY) {}
 
   int run() {
     health_.set_state(helix::HEALTH_STATE_DEGRADED, "waiting for a motion library");
@@ -62,8 +62,7 @@ class SmootherService {
       return;
     }
     try {
-      auto library =
-          std::make_unique<helix::library::MotionLibrary>(helix::convert::from_idl(sample));
+      auto library = std::make_unique<helix::library::MotionLibrary>(hc::from_idl(sample));
       auto smoother = std::make_unique<helix::smoother::Smoother>(*library, options_.capacities);
       smoother_ = std::move(smoother);
       library_ = std::move(library);
@@ -78,29 +77,17 @@ class SmootherService {
   }
 
   void answer(const helix::PathRequest& request) {
+    const auto asked =
+        hc::mission_from_idl(request, library_.get(), options_.capacities.max_waypoints);
     helix::PlannedTrajectory plan;
-    if (request.schema_version() != helix::SCHEMA_VERSION) {
-      plan = helix::convert::rejection(
-          request, "schema version " + std::to_string(request.schema_version()) +
-                       ", this smoother speaks " + std::to_string(helix::SCHEMA_VERSION));
-    } else if (!smoother_) {
-      plan = helix::convert::rejection(request, "no motion library received yet");
-    } else if (!request.library_id().to_string().empty() &&
-               request.library_id().to_string() != library_->library_id) {
-      plan = helix::convert::rejection(request, "library '" + request.library_id().to_string() +
-                                                    "' is not the one served ('" +
-                                                    library_->library_id + "')");
-    } else if (request.waypoints_ned().size() > options_.capacities.max_waypoints) {
-      plan = helix::convert::rejection(
-          request, std::to_string(request.waypoints_ned().size()) + " way-points, at most " +
-                       std::to_string(options_.capacities.max_waypoints));
+    if (!asked.ok()) {
+      plan = hc::rejection(request, asked.reason, hd::wall_clock_now());
     } else {
-      const auto mission = helix::convert::mission_from_idl(request, buffers_);
       const auto start = std::chrono::steady_clock::now();
-      smoother_->plan(mission, helix::convert::options_from_idl(request));
+      smoother_->plan(asked.mission.mission(), asked.mission.options);
       const double compute_time =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      plan = helix::convert::plan_to_idl(request, *smoother_, *library_, compute_time);
+      plan = hc::plan_to_idl(request, *smoother_, *library_, compute_time, hd::wall_clock_now());
     }
     plan_writer_.write(plan);
     std::cout << "request " << request.request_id() << " for '" << request.vehicle_id().to_string()
@@ -117,7 +104,6 @@ class SmootherService {
   hd::Writer<helix::PlannedTrajectoryPubSubType> plan_writer_;
   std::unique_ptr<helix::library::MotionLibrary> library_;
   std::unique_ptr<helix::smoother::Smoother> smoother_;
-  helix::convert::MissionBuffers buffers_;
 };
 
 }  // namespace

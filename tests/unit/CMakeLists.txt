@@ -1,4 +1,5 @@
-# GoogleTest unit tests, one folder per libcore module (ctest label: unit).
+# GoogleTest unit tests, one folder per libcore module and one for services/convert (ctest
+# label: unit).
 set_property(DIRECTORY PROPERTY LABELS unit)
 add_subdirectory(kinematics)
 add_subdirectory(vehicle)
@@ -7,3 +8,4 @@ add_subdirectory(smoother)
 add_subdirectory(primitives)
 add_subdirectory(sim)
 add_subdirectory(builder)
+add_subdirectory(convert)

@@ -1,0 +1,228 @@
+// The motion library (library.idl) both ways. libcore -> IDL -> libcore gives back every field
+// (distinct full-mantissa values); IDL -> libcore -> IDL gives back every field libcore keeps and
+// recomputes the derived ones: v_ned = alpha_T v_T (24c), checked against an independently
+// built rotation, the library's n_max (DEFAULT_N_MAX) and the schema version. A sample that
+// cannot be a library is refused with the field named.
+#include "library_convert.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "common_convert.hpp"
+#include "distinct.hpp"
+#include "reference.hpp"
+
+namespace helix::convert::test {
+namespace {
+
+using test::expect_same;  // the field helpers of distinct.hpp, beside the overloads below
+
+vehicle::FlightCondition condition(Distinct& d) {
+  vehicle::FlightCondition c;
+  c.speed = d.value();
+  c.climb_rate = d.value();
+  c.turn_rate = d.value();
+  c.altitude = d.value();
+  c.sideslip = d.value();
+  return c;
+}
+
+library::SolverReport report(Distinct& d, bool converged) {
+  library::SolverReport r;
+  r.converged = converged;
+  r.iterations = static_cast<int>(d.id());
+  r.outer_iterations = static_cast<int>(d.id());
+  r.grid_elements = static_cast<int>(d.id());
+  r.residual = d.value();
+  r.constraint_violation = d.value();
+  r.optimality = d.value();
+  r.solve_time = d.value();
+  return r;
+}
+
+library::Trim trim(Distinct& d) {
+  library::Trim t;
+  t.id = d.id();
+  t.name = "trim-" + std::to_string(t.id);
+  t.condition = condition(d);
+  t.v_body = d.vec3();
+  t.attitude = d.attitude();
+  const double turn_rate = d.value();
+  t.omega_body = t.alpha().transpose() * Vec3d(0.0, 0.0, turn_rate);  // (24d)
+  t.turn_rate = turn_rate;
+  t.controls = d.controls();
+  t.power_required = d.value();
+  t.load_factor = d.value();
+  t.report = report(d, true);
+  return t;
+}
+
+library::ManeuverSample sample(Distinct& d) {
+  library::ManeuverSample s;
+  s.t = d.value();
+  s.r_local = d.vec3();
+  s.v_body = d.vec3();
+  s.omega_body = d.vec3();
+  s.attitude = d.attitude();
+  s.controls = d.controls();
+  s.load_factor = d.value();
+  return s;
+}
+
+library::Maneuver maneuver(Distinct& d, std::uint32_t from, std::uint32_t to) {
+  library::Maneuver m;
+  m.id = d.id();
+  m.name = "maneuver-" + std::to_string(m.id);
+  m.from_trim = from;
+  m.to_trim = to;
+  m.duration = d.value();
+  m.delta_r_local = d.vec3();
+  m.delta_rotation = d.mat3();
+  m.delta_chi = d.value();
+  m.max_load_factor = d.value();
+  m.n_max = d.value();
+  m.report = report(d, false);
+  m.verification = {true, d.value(), d.value(), d.value(), d.value(), d.value()};
+  m.samples = {sample(d), sample(d), sample(d)};
+  return m;
+}
+
+library::MotionLibrary distinct_library() {
+  Distinct d;
+  library::MotionLibrary lib;
+  lib.library_id = "lynx-distinct";
+  lib.vehicle_name = "lynx";
+  lib.revision = 0x123456789abcdefULL;
+  lib.trims = {trim(d), trim(d)};
+  lib.maneuvers = {maneuver(d, lib.trims[0].id, lib.trims[1].id),
+                   maneuver(d, lib.trims[1].id, lib.trims[0].id)};
+  return lib;
+}
+
+void expect_same(const library::SolverReport& a, const library::SolverReport& b) {
+  EXPECT_EQ(a.converged, b.converged);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.outer_iterations, b.outer_iterations);
+  EXPECT_EQ(a.grid_elements, b.grid_elements);
+  EXPECT_EQ(a.residual, b.residual);
+  EXPECT_EQ(a.constraint_violation, b.constraint_violation);
+  EXPECT_EQ(a.optimality, b.optimality);
+  EXPECT_EQ(a.solve_time, b.solve_time);
+}
+
+void expect_same(const library::Trim& a, const library::Trim& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.condition.speed, b.condition.speed);
+  EXPECT_EQ(a.condition.climb_rate, b.condition.climb_rate);
+  EXPECT_EQ(a.condition.turn_rate, b.condition.turn_rate);
+  EXPECT_EQ(a.condition.altitude, b.condition.altitude);
+  EXPECT_EQ(a.condition.sideslip, b.condition.sideslip);
+  expect_same(a.v_body, b.v_body, "trim.v_body");
+  expect_same(a.omega_body, b.omega_body, "trim.omega_body");
+  expect_same(a.attitude, b.attitude, "trim.attitude");
+  expect_same(a.controls, b.controls, "trim.controls");
+  EXPECT_EQ(a.turn_rate, b.turn_rate);
+  EXPECT_EQ(a.power_required, b.power_required);
+  EXPECT_EQ(a.load_factor, b.load_factor);
+  expect_same(a.report, b.report);
+}
+
+void expect_same(const library::Maneuver& a, const library::Maneuver& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.from_trim, b.from_trim);
+  EXPECT_EQ(a.to_trim, b.to_trim);
+  EXPECT_EQ(a.duration, b.duration);
+  expect_same(a.delta_r_local, b.delta_r_local, "maneuver.delta_r_local");
+  EXPECT_EQ(a.delta_rotation, b.delta_rotation);
+  EXPECT_EQ(a.delta_chi, b.delta_chi);
+  EXPECT_EQ(a.max_load_factor, b.max_load_factor);
+  EXPECT_EQ(a.n_max, b.n_max);
+  expect_same(a.report, b.report);
+  EXPECT_EQ(a.verification, b.verification);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const library::ManeuverSample& s = a.samples[k];
+    const library::ManeuverSample& q = b.samples[k];
+    EXPECT_EQ(s.t, q.t) << "sample " << k;
+    expect_same(s.r_local, q.r_local, "sample.r_local");
+    expect_same(s.v_body, q.v_body, "sample.v_body");
+    expect_same(s.omega_body, q.omega_body, "sample.omega_body");
+    expect_same(s.attitude, q.attitude, "sample.attitude");
+    expect_same(s.controls, q.controls, "sample.controls");
+    EXPECT_EQ(s.load_factor, q.load_factor) << "sample " << k;
+  }
+}
+
+TEST(LibraryConvert, LibcoreToIdlToLibcoreGivesEveryFieldBack) {
+  const library::MotionLibrary lib = distinct_library();
+  const library::MotionLibrary back = from_idl(to_idl(lib));
+  EXPECT_EQ(back.library_id, lib.library_id);
+  EXPECT_EQ(back.vehicle_name, lib.vehicle_name);
+  EXPECT_EQ(back.revision, lib.revision);
+  ASSERT_EQ(back.trims.size(), lib.trims.size());
+  for (std::size_t i = 0; i < lib.trims.size(); ++i) expect_same(back.trims[i], lib.trims[i]);
+  ASSERT_EQ(back.maneuvers.size(), lib.maneuvers.size());
+  for (std::size_t i = 0; i < lib.maneuvers.size(); ++i) {
+    expect_same(back.maneuvers[i], lib.maneuvers[i]);
+  }
+  EXPECT_TRUE(back == lib);
+}
+
+TEST(LibraryConvert, IdlToLibcoreToIdlKeepsTheSampleAndDerivesTheRest) {
+  const helix::MotionLibrary idl = to_idl(distinct_library());
+  const helix::MotionLibrary again = to_idl(from_idl(idl));
+  EXPECT_TRUE(again == idl);  // generated operator==: every field of every nested struct
+  EXPECT_EQ(idl.schema_version(), helix::SCHEMA_VERSION);
+  EXPECT_EQ(idl.n_max(), helix::DEFAULT_N_MAX);
+  for (const helix::TrimPrimitive& t : idl.trims()) {
+    const Vec3d v_ned = alpha_321(from_idl(t.attitude())) * from_idl(t.v_body());
+    EXPECT_LT((from_idl(t.v_ned()) - v_ned).norm(), 1e-12 * v_ned.norm()) << t.name();
+  }
+}
+
+TEST(LibraryConvert, FlightConditionAndSolverReportRoundTrip) {
+  Distinct d;
+  const vehicle::FlightCondition c = condition(d);
+  const vehicle::FlightCondition c2 = from_idl(to_idl(c));
+  EXPECT_EQ(c2.speed, c.speed);
+  EXPECT_EQ(c2.climb_rate, c.climb_rate);
+  EXPECT_EQ(c2.turn_rate, c.turn_rate);
+  EXPECT_EQ(c2.altitude, c.altitude);
+  EXPECT_EQ(c2.sideslip, c.sideslip);
+  const library::SolverReport r = report(d, true);
+  expect_same(from_idl(to_idl(r)), r);
+}
+
+std::string refusal(const helix::MotionLibrary& sample) {
+  try {
+    from_idl(sample);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LibraryConvert, UnusableSamplesAreRefusedNamingTheField) {
+  const helix::MotionLibrary good = to_idl(distinct_library());
+  helix::MotionLibrary old = good;
+  old.schema_version(helix::SCHEMA_VERSION - 1);
+  EXPECT_NE(refusal(old).find("schema version"), std::string::npos) << refusal(old);
+  helix::MotionLibrary dangling = good;
+  dangling.maneuvers()[1].to_trim_id(77);
+  EXPECT_NE(refusal(dangling).find("refers to a trim"), std::string::npos) << refusal(dangling);
+  helix::MotionLibrary nan = good;
+  nan.maneuvers()[0].duration(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_NE(refusal(nan).find("duration"), std::string::npos) << refusal(nan);
+  helix::MotionLibrary nan_trim = good;
+  nan_trim.trims()[0].attitude().theta(std::numeric_limits<double>::infinity());
+  EXPECT_NE(refusal(nan_trim).find("attitude"), std::string::npos) << refusal(nan_trim);
+}
+
+}  // namespace
+}  // namespace helix::convert::test
