@@ -20,7 +20,7 @@ add_dependencies(helix_test_library_server helix helix-library-server)
 gtest_discover_tests(helix_test_library_server DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS integration)
 
 add_executable(helix_path_client path_client.cpp)
-target_link_libraries(helix_path_client PRIVATE helix_dds helix_warnings)
+target_link_libraries(helix_path_client PRIVATE helix_dds helix_plan_convert helix_warnings)
 
 add_executable(helix_test_smoother_service smoother_service_test.cpp)
 target_link_libraries(helix_test_smoother_service PRIVATE helix_test_support GTest::gtest_main helix_warnings)

@@ -3,12 +3,15 @@
 //   path_client --vehicle-id V --request-id N --waypoints "n,e,d;n,e,d;..." --speeds "s1,s2"
 //               [--initial-speed V0] [--final-speed Vn]
 //               [--mode compatibilized|instant|cosine] [--timeout-ms T]
-// "status ACCEPTED primitives P samples S duration D max_step M" or "status REJECTED reason R";
-// max_step is the largest distance between consecutive goal samples divided by the sample
-// period and the segment speed (about 1 when the samples are continuous). Exit 0 when an
-// answer arrived, 3 on timeout.
+//   path_client --request-id N --mission FILE     (the request made of a mission file)
+// "status ACCEPTED primitives P samples S duration D max_step M max_load_factor L hover H" or
+// "status REJECTED reason R"; max_step is the largest distance between consecutive goal samples
+// divided by the sample period and the segment speed (about 1 when the samples are continuous);
+// H is the time planned in hover trims; D and L to 17 digits. Exit 0 when an answer arrived, 3 on
+// timeout.
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -17,7 +20,9 @@
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/environment.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "mission_convert.hpp"
 #include "planningPubSubTypes.h"
+#include "smoother/mission_file.hpp"
 
 namespace {
 
@@ -39,6 +44,7 @@ int main(int argc, char** argv) {
     std::string waypoints;
     std::string speeds;
     std::string mode = "compatibilized";
+    std::string mission;
     double initial_speed = -1.0;
     double final_speed = -1.0;
     unsigned request_id = 1;
@@ -60,6 +66,8 @@ int main(int argc, char** argv) {
         final_speed = std::stod(value);
       } else if (flag == "--mode") {
         mode = value;
+      } else if (flag == "--mission") {
+        mission = value;
       } else if (flag == "--timeout-ms") {
         timeout_ms = std::stol(value);
       } else {
@@ -67,29 +75,33 @@ int main(int argc, char** argv) {
       }
     }
     helix::PathRequest request;
-    request.schema_version(helix::SCHEMA_VERSION);
+    if (!mission.empty()) {
+      request = helix::convert::to_idl(helix::smoother::load_mission_file(mission));
+    } else {
+      request.schema_version(helix::SCHEMA_VERSION);
+      std::stringstream ws(waypoints);
+      std::string point;
+      while (std::getline(ws, point, ';')) {
+        const auto xyz = numbers(point, ',');
+        helix::Vec3 w;
+        w.x(xyz.at(0));
+        w.y(xyz.at(1));
+        w.z(xyz.at(2));
+        request.waypoints_ned().push_back(w);
+      }
+      request.segment_speeds(numbers(speeds, ','));
+      request.initial_speed(initial_speed);
+      request.final_speed(final_speed);
+      request.strategy(helix::SMOOTHING_STRATEGY_MIN_TIME);
+      request.planning_mode(mode == "instant"  ? helix::PLANNING_MODE_INSTANT_SWITCH
+                            : mode == "cosine" ? helix::PLANNING_MODE_COSINE_INTERPOLATION
+                                               : helix::PLANNING_MODE_COMPATIBILIZED);
+      request.cosine_support(2.0);
+      request.sample_period(0.02);
+    }
     request.vehicle_id(vehicle);
     request.requester("helix_path_client");
     request.request_id(request_id);
-    std::stringstream ws(waypoints);
-    std::string point;
-    while (std::getline(ws, point, ';')) {
-      const auto xyz = numbers(point, ',');
-      helix::Vec3 w;
-      w.x(xyz.at(0));
-      w.y(xyz.at(1));
-      w.z(xyz.at(2));
-      request.waypoints_ned().push_back(w);
-    }
-    request.segment_speeds(numbers(speeds, ','));
-    request.initial_speed(initial_speed);
-    request.final_speed(final_speed);
-    request.strategy(helix::SMOOTHING_STRATEGY_MIN_TIME);
-    request.planning_mode(mode == "instant"  ? helix::PLANNING_MODE_INSTANT_SWITCH
-                          : mode == "cosine" ? helix::PLANNING_MODE_COSINE_INTERPOLATION
-                                             : helix::PLANNING_MODE_COMPATIBILIZED);
-    request.cosine_support(2.0);
-    request.sample_period(0.02);
 
     helix::dds::ParticipantOptions o;
     o.domain_id = helix::dds::resolve_domain_id(std::nullopt);
@@ -130,9 +142,16 @@ int main(int argc, char** argv) {
           max_step = std::max(max_step, std::sqrt(dx * dx + dy * dy + dz * dz) / (v * dt));
         }
       }
-      std::cout << "status ACCEPTED primitives " << plan.primitives().size() << " samples "
-                << plan.samples().size() << " duration " << plan.total_duration() << " max_step "
-                << max_step << " max_load_factor " << plan.max_load_factor() << std::endl;
+      double hover = 0.0;
+      for (const auto& p : plan.primitives()) {
+        if (p.note().rfind("hover", 0) == 0) {
+          hover += p.duration();
+        }
+      }
+      std::cout << std::setprecision(17) << "status ACCEPTED primitives "
+                << plan.primitives().size() << " samples " << plan.samples().size() << " duration "
+                << plan.total_duration() << " max_step " << max_step << " max_load_factor "
+                << plan.max_load_factor() << " hover " << hover << std::endl;
       return 0;
     }
     std::cout << "no planned trajectory within " << timeout_ms << " ms" << std::endl;

@@ -1,6 +1,6 @@
 // helix-smoother over real DDS, fed by helix-library-server: a path request published by a
 // separate process comes back as a planned trajectory; a bad request comes back rejected with
-// its reason.
+// its reason; a mission file sent as a request plans exactly as `helix plan` plans the file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,6 +38,24 @@ double field(const std::string& out, const std::string& name) {
   return value;
 }
 
+// The number after "key": in `helix plan --json` output (-1 when absent).
+double json_number(const std::string& out, const std::string& key) {
+  const auto at = out.find("\"" + key + "\": ");
+  if (at == std::string::npos) {
+    return -1.0;
+  }
+  std::stringstream ss(out.substr(at + key.size() + 4));
+  double value = -1.0;
+  ss >> value;
+  return value;
+}
+
+std::size_t count(const std::string& out, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = out.find(what); at != std::string::npos; at = out.find(what, at + 1)) ++n;
+  return n;
+}
+
 TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("helix-smoother-test-" + std::to_string(getpid()));
@@ -64,6 +82,27 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
   EXPECT_GT(field(good.output(), "samples"), 1000.0) << good.output();
   EXPECT_LT(field(good.output(), "max_step"), 1.05) << good.output();
   EXPECT_GT(field(good.output(), "max_step"), 0.95) << good.output();
+
+  // Every field of the mission file crosses DDS (hover_time included): the same plan as the
+  // CLI's, to the last digit.
+  const std::string hover_mission = kSource + "/deploy/missions/hover-ends.yaml";
+  Process from_file({kHelix, "plan", "--library", library, "--mission", hover_mission, "--json"},
+                    isolated_dds_env(kDomain));
+  ASSERT_EQ(from_file.wait(60s), 0) << from_file.output();
+  Process from_request({kClient, "--request-id", "10", "--mission", hover_mission},
+                       isolated_dds_env(kDomain));
+  EXPECT_EQ(from_request.wait(30s), 0) << from_request.output();
+  ASSERT_NE(from_request.output().find("status ACCEPTED"), std::string::npos)
+      << from_request.output() << smoother.output();
+  EXPECT_EQ(field(from_request.output(), "hover"), 10.0) << from_request.output();
+  EXPECT_EQ(field(from_request.output(), "duration"), json_number(from_file.output(), "total_time"))
+      << from_request.output();
+  EXPECT_EQ(field(from_request.output(), "max_load_factor"),
+            json_number(from_file.output(), "max_load_factor"))
+      << from_request.output();
+  EXPECT_EQ(field(from_request.output(), "samples"),
+            static_cast<double>(count(from_file.output(), "\"load_factor\":")))
+      << from_request.output();
 
   Process unknown_speed(
       {kClient, "--request-id", "8", "--waypoints", "0,0,0;500,0,0", "--speeds", "27"},
