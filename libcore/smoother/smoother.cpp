@@ -49,7 +49,6 @@ Smoother::Smoother(const library::MotionLibrary& library, const Capacities& capa
 }
 
 bool Smoother::fail(PlanError error, int where, const char* format, ...) {
-  status_.ok = false;
   status_.error = error;
   status_.waypoint = where;
   va_list args;
@@ -99,7 +98,7 @@ const PlanStatus& Smoother::plan(const Mission& mission, const PlanOptions& opti
     for (const GoalSample& g : samples())
       max_load_factor_ = std::max(max_load_factor_, g.load_factor);
   }
-  status_.ok = true;
+  status_.error = PlanError::kNone;
   return status_;
 }
 

@@ -92,8 +92,9 @@ helix::WaypointDecision to_idl(const smoother::WaypointDecision& d, std::size_t 
       out.trim_ids().push_back(id);
     }
   }
-  for (int k = 0; k < d.primitive_count; ++k) {
-    const auto& p = primitives[static_cast<std::size_t>(d.first_primitive + k)];
+  const auto first = static_cast<std::size_t>(std::max(d.first_primitive, 0));
+  for (std::size_t k = 0; k < static_cast<std::size_t>(d.primitive_count); ++k) {
+    const auto& p = primitives[first + k];
     if (p.kind == smoother::PrimitiveKind::kManeuver) {
       out.maneuver_ids().push_back(p.id);
     } else {
@@ -148,11 +149,11 @@ helix::PlannedTrajectory rejection(const helix::PathRequest& r, const std::strin
 helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother::Smoother& s,
                                      const library::MotionLibrary& lib, double compute_time,
                                      const helix::Time& stamp) {
-  auto out = s.status().ok ? echo(r, stamp) : rejection(r, s.status().message(), stamp);
+  auto out = s.status().ok() ? echo(r, stamp) : rejection(r, s.status().reason.data(), stamp);
   out.library_id(lib.library_id);
   out.library_revision(lib.revision);
   out.compute_time(compute_time);
-  if (!s.status().ok) {
+  if (!s.status().ok()) {
     return out;
   }
   out.status(helix::PLAN_STATUS_ACCEPTED);

@@ -22,8 +22,8 @@ helix::SimClock to_idl_clock(const sim::StepOutput& out, const std::string& run_
 }
 
 SimHealth health_of(const sim::StepOutput& out) {
-  if (!out.ok) {
-    return {helix::HEALTH_STATE_ERROR, "integration failed: " + out.error};
+  if (!out.ok()) {
+    return {helix::HEALTH_STATE_ERROR, "integration failed: " + out.reason};
   }
   if (out.commands.any_issue()) {
     return {helix::HEALTH_STATE_DEGRADED, "command " + sim::describe(out.commands)};

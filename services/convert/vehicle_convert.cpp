@@ -14,10 +14,6 @@ namespace {
 
 constexpr int kGnssSatellites = 12;  // simulated constellation in view
 
-kinematics::Mat3<double> alpha_of(const vehicle::State<double>& s) {
-  return kinematics::dcm_from_euler321(kinematics::Euler321<double>{s.psi, s.theta, s.phi});
-}
-
 // alpha as the contract's unit quaternion, scalar part >= 0.
 helix::Quaternion quaternion_of(const kinematics::Mat3<double>& alpha) {
   Eigen::Quaterniond q(alpha);
@@ -65,8 +61,8 @@ helix::VehicleState to_idl(const sim::Truth& truth, const std::string& vehicle_i
   out.v_ned(to_idl(truth.velocity_ned));
   out.v_body(to_idl(s.v_body));
   out.omega_body(to_idl(s.omega_body));
-  out.attitude(to_idl(kinematics::Euler321<double>{s.psi, s.theta, s.phi}));
-  out.attitude_quaternion(quaternion_of(alpha_of(s)));
+  out.attitude(to_idl(s.attitude));
+  out.attitude_quaternion(quaternion_of(s.alpha()));
   out.controls(to_idl(truth.actuators));
   out.load_factor(truth.load_factor);
   out.specific_force_body(to_idl(truth.specific_force_body));
@@ -78,16 +74,13 @@ sim::Truth from_idl(const helix::VehicleState& state) {
   sim::Truth out;
   out.step = state.sim_step();
   out.time = from_idl_time(state.stamp());
-  const kinematics::Euler321<double> attitude = from_idl(state.attitude());
   out.state.r_ned = from_idl(state.r_ned());
   out.state.v_body = from_idl(state.v_body());
   out.state.omega_body = from_idl(state.omega_body());
-  out.state.phi = attitude.phi;
-  out.state.theta = attitude.theta;
-  out.state.psi = attitude.psi;
+  out.state.attitude = from_idl(state.attitude());
   out.velocity_ned = from_idl(state.v_ned());
   out.wind_ned = from_idl(state.wind_ned());
-  out.air_velocity_body = out.state.v_body - alpha_of(out.state).transpose() * out.wind_ned;
+  out.air_velocity_body = out.state.v_body - out.state.alpha().transpose() * out.wind_ned;
   out.airspeed = out.air_velocity_body.norm();
   out.specific_force_body = from_idl(state.specific_force_body());
   out.load_factor = state.load_factor();

@@ -291,8 +291,8 @@ int main(int argc, char** argv) {
     const auto config = helix::sim::load_sim_config(options.config);
     helix::vehicle::Environment env = config.environment;
     const auto trim = helix::vehicle::trim(params, options.condition, env);
-    if (!trim.converged) {
-      throw std::invalid_argument("initial trim refused: " + trim.message);
+    if (!trim.ok()) {
+      throw std::invalid_argument("initial trim refused: " + trim.reason);
     }
     SimService service(options, params, config, trim);
     return service.run();

@@ -159,8 +159,8 @@ TEST(MissionConvert, RequestsTheSmootherCannotTakeAreRefusedWithTheReason) {
 
 // Every result of two plans compared exactly (same library, so the same trim pointers).
 void expect_identical(const sm::Smoother& a, const sm::Smoother& b) {
-  EXPECT_EQ(a.status().ok, b.status().ok);
-  EXPECT_EQ(std::string(a.status().message()), std::string(b.status().message()));
+  EXPECT_EQ(a.status().error, b.status().error);
+  EXPECT_EQ(std::string(a.status().reason.data()), std::string(b.status().reason.data()));
   EXPECT_EQ(a.total_time(), b.total_time());
   EXPECT_TRUE(same(a.max_load_factor(), b.max_load_factor()));
   ASSERT_EQ(a.primitives().size(), b.primitives().size());
@@ -243,7 +243,7 @@ TEST(MissionConvert, AMissionPlansTheSameFromItsFileAndFromItsRequest) {
         from_file.plan(variant.mission(), variant.options);
         from_request.plan(request.mission.mission(), request.mission.options);
         expect_identical(from_file, from_request);
-        accepted += from_file.status().ok;
+        accepted += from_file.status().ok();
         for (const sm::PlannedPrimitive& p : from_request.primitives()) {
           if (p.role == sm::Role::kHover) {
             EXPECT_EQ(p.duration, file.hover_time);

@@ -197,7 +197,7 @@ TEST(PlanConvert, RejectionsCarryTheReason) {
   Planned p;
   plan(p, m);
   EXPECT_EQ(p.plan.status(), helix::PLAN_STATUS_REJECTED);
-  EXPECT_EQ(p.plan.reason(), std::string(p.smoother.status().message()));
+  EXPECT_EQ(p.plan.reason(), std::string(p.smoother.status().reason.data()));
   EXPECT_NE(p.plan.reason().find("27"), std::string::npos) << p.plan.reason();
   EXPECT_EQ(p.plan.library_id().to_string(), "kinematic");
   EXPECT_EQ(p.plan.library_revision(), 17u);

@@ -49,8 +49,8 @@ TEST(SimConvert, HealthOfAStep) {
   EXPECT_EQ(degraded.state, helix::HEALTH_STATE_DEGRADED);
   EXPECT_EQ(degraded.reason, "command " + sim::describe(out.commands));
   EXPECT_NE(degraded.reason.find("b1"), std::string::npos) << degraded.reason;
-  out.ok = false;
-  out.error = "step 12: cvode: too much work";
+  out.status = sim::StepOutput::Status::kIntegrationFailed;
+  out.reason = "step 12: cvode: too much work";
   const SimHealth error = health_of(out);
   EXPECT_EQ(error.state, helix::HEALTH_STATE_ERROR);
   EXPECT_EQ(error.reason, "integration failed: step 12: cvode: too much work");

@@ -25,9 +25,7 @@ sim::Truth distinct_truth() {
   t.state.v_body = d.vec3();
   t.state.omega_body = d.vec3();
   const kinematics::Euler321<double> e = d.attitude();
-  t.state.phi = e.phi;
-  t.state.theta = e.theta;
-  t.state.psi = e.psi;
+  t.state.attitude = e;
   t.velocity_ned = d.vec3();
   t.wind_ned = d.vec3();
   t.air_velocity_body = t.state.v_body - alpha_321(e).transpose() * t.wind_ned;
@@ -46,9 +44,7 @@ TEST(VehicleConvert, TruthToVehicleStateToTruthGivesEveryFieldBack) {
   expect_same(back.state.r_ned, t.state.r_ned, "r_ned");
   expect_same(back.state.v_body, t.state.v_body, "v_body");
   expect_same(back.state.omega_body, t.state.omega_body, "omega_body");
-  EXPECT_EQ(back.state.phi, t.state.phi);
-  EXPECT_EQ(back.state.theta, t.state.theta);
-  EXPECT_EQ(back.state.psi, t.state.psi);
+  expect_same(back.state.attitude, t.state.attitude, "attitude");
   expect_same(back.velocity_ned, t.velocity_ned, "velocity_ned");
   expect_same(back.wind_ned, t.wind_ned, "wind_ned");
   expect_same(back.specific_force_body, t.specific_force_body, "specific_force_body");
@@ -65,7 +61,7 @@ TEST(VehicleConvert, VehicleStateCarriesTheAttitudeAsAQuaternionToo) {
   EXPECT_EQ(s.schema_version(), helix::SCHEMA_VERSION);
   EXPECT_EQ(s.vehicle_id().to_string(), "lynx-1");
   EXPECT_EQ(s.sim_step(), t.step);
-  const auto q = quaternion_321({t.state.psi, t.state.theta, t.state.phi});
+  const auto q = quaternion_321(t.state.attitude);
   EXPECT_GE(s.attitude_quaternion().w(), 0.0);
   EXPECT_NEAR(s.attitude_quaternion().w(), q[0], 1e-15);
   EXPECT_NEAR(s.attitude_quaternion().x(), q[1], 1e-15);

@@ -59,12 +59,11 @@ TEST(FlightLog, RebuiltSpecificForceFollowsTheSimulatorsAerodynamics) {
   command.b1 += 0.01;
   for (int k = 0; k < 100; ++k) {
     const StepOutput& out = sim.step(command);
-    ASSERT_TRUE(out.ok) << out.error;
+    ASSERT_TRUE(out.ok()) << out.reason;
     truths.push_back(out.truth);
   }
   auto accel = [&](const Truth& t) -> Vec3 {
-    return alpha_of(t.state.phi, t.state.theta, t.state.psi) * t.specific_force_body +
-           Vec3(0.0, 0.0, kG);
+    return t.state.alpha() * t.specific_force_body + Vec3(0.0, 0.0, kG);
   };
   double worst_change = 0.0;
   for (std::size_t k = 2; k < truths.size(); ++k) {
@@ -81,7 +80,7 @@ TEST(FlightLog, RebuiltSpecificForceFollowsTheSimulatorsAerodynamics) {
   const FlightLogRow first = to_log_row(truths[0]);
   const Truth at_rest = to_truth(first, nullptr, 0, kG);  // no row before: gravity only
   const Vec3 expected =
-      alpha_of(first.phi, first.theta, first.psi).transpose() * Vec3(0.0, 0.0, -kG);
+      kinematics::dcm_from_euler321(first.attitude).transpose() * Vec3(0.0, 0.0, -kG);
   EXPECT_LT((at_rest.specific_force_body - expected).norm(), 1e-12);
 }
 
@@ -114,9 +113,7 @@ TEST(FlightLog, WrittenRowsReadBackExactly) {
     r.t = 0.02 * static_cast<double>(i) + s * 1e-3;
     r.r_ned = Vec3(s, -2 * s, 3 * s);
     r.v_ned = Vec3(4 * s, -5 * s, 6 * s);
-    r.phi = 0.1 * s;
-    r.theta = -0.2 * s;
-    r.psi = 0.3 * s;
+    r.attitude = {0.3 * s, -0.2 * s, 0.1 * s};  // psi, theta, phi
     r.omega_body = Vec3(7 * s, -8 * s, 9 * s);
     r.controls = {0.01 * s, -0.02 * s, 0.03 * s, -0.04 * s};
   }
@@ -130,9 +127,9 @@ TEST(FlightLog, WrittenRowsReadBackExactly) {
     EXPECT_EQ(back[i].t, rows[i].t);
     EXPECT_EQ(back[i].r_ned, rows[i].r_ned);
     EXPECT_EQ(back[i].v_ned, rows[i].v_ned);
-    EXPECT_EQ(back[i].phi, rows[i].phi);
-    EXPECT_EQ(back[i].theta, rows[i].theta);
-    EXPECT_EQ(back[i].psi, rows[i].psi);
+    EXPECT_EQ(back[i].attitude.phi, rows[i].attitude.phi);
+    EXPECT_EQ(back[i].attitude.theta, rows[i].attitude.theta);
+    EXPECT_EQ(back[i].attitude.psi, rows[i].attitude.psi);
     EXPECT_EQ(back[i].omega_body, rows[i].omega_body);
     EXPECT_EQ(back[i].controls.a1, rows[i].controls.a1);
     EXPECT_EQ(back[i].controls.b1, rows[i].controls.b1);

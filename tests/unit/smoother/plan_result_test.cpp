@@ -73,7 +73,7 @@ TEST(PlanResult, ExitPosesAndCostsOfTheReferenceMissionInEveryMode) {
       options.mode = mode;
       options.strategy = strategy;
       const PlanStatus& status = smoother.plan(reference.mission(), options);
-      ASSERT_TRUE(status.ok) << status.message();
+      ASSERT_TRUE(status.ok()) << status.reason.data();
       check_exits(smoother, reference.mission());
       if (mode == PlanningMode::kCompatibilized) check_costs(smoother, reference.mission());
     }
@@ -88,7 +88,7 @@ TEST(PlanResult, ExitPosesAndCostsOfRandomMissions) {
     const RandomMission m = random_mission(rng);
     PlanOptions options;
     options.strategy = i % 2 ? Strategy::kMinimumDeviation : Strategy::kMinimumTime;
-    if (!smoother.plan(m.mission(), options).ok) continue;
+    if (!smoother.plan(m.mission(), options).ok()) continue;
     ++planned;
     check_exits(smoother, m.mission());
     check_costs(smoother, m.mission());
@@ -100,7 +100,7 @@ TEST(PlanResult, MaxLoadFactorIsTheCoordinatedTurnsAndThatOfTheSamples) {
   const auto& lib = kinematic_library(false);
   const RandomMission reference = reference_mission();
   Smoother smoother(lib);
-  ASSERT_TRUE(smoother.plan(reference.mission()).ok);
+  ASSERT_TRUE(smoother.plan(reference.mission()).ok());
   double of_samples = 0.0;
   for (const GoalSample& g : smoother.samples()) of_samples = std::max(of_samples, g.load_factor);
   EXPECT_EQ(smoother.max_load_factor(), of_samples);
@@ -130,11 +130,11 @@ TEST(PlanResult, MaxLoadFactorOfStraightLevelFlightIsOne) {
   mission.waypoints_ned = w;
   mission.speeds = speeds;
   Smoother smoother(kinematic_library(false));
-  ASSERT_TRUE(smoother.plan(mission).ok);
+  ASSERT_TRUE(smoother.plan(mission).ok());
   EXPECT_NEAR(smoother.max_load_factor(), 1.0, 1e-12);
   PlanOptions unsampled;
   unsampled.sample = false;
-  ASSERT_TRUE(smoother.plan(mission, unsampled).ok);
+  ASSERT_TRUE(smoother.plan(mission, unsampled).ok());
   EXPECT_TRUE(std::isnan(smoother.max_load_factor()));
 }
 
