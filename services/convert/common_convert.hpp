@@ -58,7 +58,7 @@ inline helix::Matrix3 to_idl(const kinematics::Mat3<double>& m) {
   helix::Matrix3 out;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      out.m()[static_cast<std::size_t>(3 * i + j)] = m(i, j);
+      out.m()[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(j)] = m(i, j);
     }
   }
   return out;
@@ -68,7 +68,7 @@ inline kinematics::Mat3<double> from_idl(const helix::Matrix3& m) {
   kinematics::Mat3<double> out;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      out(i, j) = m.m()[static_cast<std::size_t>(3 * i + j)];
+      out(i, j) = m.m()[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(j)];
     }
   }
   return out;

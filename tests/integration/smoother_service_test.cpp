@@ -27,27 +27,26 @@ constexpr int kDomain = 125;
 const std::string kReference = "0,0,0;1500,0,-30;1500,1000,-30;0,1000,0";
 const std::string kReferenceSpeeds = "30,30,30";
 
-double field(const std::string& out, const std::string& name) {
-  const auto at = out.find(name + " ");
+// The number after the first `label` in `out` (-1 when absent).
+double number_after(const std::string& out, const std::string& label) {
+  const auto at = out.find(label);
   if (at == std::string::npos) {
     return -1.0;
   }
-  std::stringstream ss(out.substr(at + name.size() + 1));
+  std::stringstream ss(out.substr(at + label.size()));
   double value = -1.0;
   ss >> value;
   return value;
 }
 
-// The number after "key": in `helix plan --json` output (-1 when absent).
+// A field of helix_path_client's answer line, "name value".
+double field(const std::string& out, const std::string& name) {
+  return number_after(out, name + " ");
+}
+
+// A number of `helix plan --json` output, "\"key\": value".
 double json_number(const std::string& out, const std::string& key) {
-  const auto at = out.find("\"" + key + "\": ");
-  if (at == std::string::npos) {
-    return -1.0;
-  }
-  std::stringstream ss(out.substr(at + key.size() + 4));
-  double value = -1.0;
-  ss >> value;
-  return value;
+  return number_after(out, "\"" + key + "\": ");
 }
 
 std::size_t count(const std::string& out, const std::string& what) {
