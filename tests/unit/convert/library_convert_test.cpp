@@ -1,96 +1,248 @@
-// The motion library across the topic contract (services/convert): every libcore field survives
-// to_idl -> from_idl exactly, and a sample that would be an unsound library (the smoother and
-// `helix library fetch` receive libraries this way) is refused naming the record and the field.
+// The motion library (library.idl) both ways. libcore -> IDL -> libcore gives back every field
+// (distinct full-mantissa values); IDL -> libcore -> IDL gives back every field libcore keeps and
+// recomputes the derived ones: v_ned = alpha_T v_T (24c), checked against an independently
+// built rotation, the library's n_max (DEFAULT_N_MAX) and the schema version. A sample that
+// cannot be a library (another schema version, or one library::validate_library finds unsound)
+// is refused with the record and the field named. The fixture is a sound library: magnitudes
+// positive, ΔR a rotation, sample times in order.
 #include "library_convert.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "fixtures.hpp"
+#include "common_convert.hpp"
+#include "distinct.hpp"
+#include "reference.hpp"
 
-namespace helix::convert {
+namespace helix::convert::test {
 namespace {
 
-namespace fx = library::fixtures;
+using test::expect_same;  // the field helpers of distinct.hpp, beside the overloads below
 
-std::string rejection_of(const helix::MotionLibrary& sample) {
+vehicle::FlightCondition condition(Distinct& d) {
+  vehicle::FlightCondition c;
+  c.speed = d.positive();
+  c.climb_rate = d.value();
+  c.turn_rate = d.value();
+  c.altitude = d.value();
+  c.sideslip = d.value();
+  return c;
+}
+
+library::SolverReport report(Distinct& d, bool converged) {
+  library::SolverReport r;
+  r.converged = converged;
+  r.iterations = static_cast<int>(d.id());
+  r.outer_iterations = static_cast<int>(d.id());
+  r.grid_elements = static_cast<int>(d.id());
+  r.residual = d.positive();
+  r.constraint_violation = d.positive();
+  r.optimality = d.positive();
+  r.solve_time = d.positive();
+  return r;
+}
+
+library::Trim trim(Distinct& d) {
+  library::Trim t;
+  t.id = d.id();
+  t.name = "trim-" + std::to_string(t.id);
+  t.condition = condition(d);
+  t.v_body = d.vec3();
+  t.attitude = d.attitude();
+  t.omega_body = t.alpha().transpose() * Vec3d(0.0, 0.0, t.turn_rate());  // (24d)
+  t.controls = d.controls();
+  t.power_required = d.value();
+  t.load_factor = d.positive();
+  t.report = report(d, true);
+  return t;
+}
+
+library::ManeuverSample sample(Distinct& d, double t) {
+  library::ManeuverSample s;
+  s.t = t;
+  s.r_local = d.vec3();
+  s.v_body = d.vec3();
+  s.omega_body = d.vec3();
+  s.attitude = d.attitude();
+  s.controls = d.controls();
+  s.load_factor = d.positive();
+  return s;
+}
+
+library::Maneuver maneuver(Distinct& d, std::uint32_t from, std::uint32_t to) {
+  library::Maneuver m;
+  m.id = d.id();
+  m.name = "maneuver-" + std::to_string(m.id);
+  m.from_trim = from;
+  m.to_trim = to;
+  m.duration = d.positive();
+  m.delta_r_local = d.vec3();
+  m.delta_rotation = alpha_321(d.attitude());  // a rotation (28) of distinct entries
+  m.delta_chi = d.value();
+  m.max_load_factor = d.positive();
+  m.n_max = d.positive();
+  m.report = report(d, false);
+  m.verification = {true, d.positive(), d.positive(), d.positive(), d.positive(), d.positive()};
+  m.samples = {sample(d, 0.0), sample(d, m.duration / 3.0), sample(d, m.duration)};
+  return m;
+}
+
+library::MotionLibrary distinct_library() {
+  Distinct d;
+  library::MotionLibrary lib;
+  lib.library_id = "lynx-distinct";
+  lib.vehicle_name = "lynx";
+  lib.revision = 0x123456789abcdefULL;
+  lib.trims = {trim(d), trim(d)};
+  lib.maneuvers = {maneuver(d, lib.trims[0].id, lib.trims[1].id),
+                   maneuver(d, lib.trims[1].id, lib.trims[0].id)};
+  return lib;
+}
+
+void expect_same(const library::SolverReport& a, const library::SolverReport& b) {
+  EXPECT_EQ(a.converged, b.converged);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.outer_iterations, b.outer_iterations);
+  EXPECT_EQ(a.grid_elements, b.grid_elements);
+  EXPECT_EQ(a.residual, b.residual);
+  EXPECT_EQ(a.constraint_violation, b.constraint_violation);
+  EXPECT_EQ(a.optimality, b.optimality);
+  EXPECT_EQ(a.solve_time, b.solve_time);
+}
+
+void expect_same(const library::Trim& a, const library::Trim& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.condition.speed, b.condition.speed);
+  EXPECT_EQ(a.condition.climb_rate, b.condition.climb_rate);
+  EXPECT_EQ(a.condition.turn_rate, b.condition.turn_rate);
+  EXPECT_EQ(a.condition.altitude, b.condition.altitude);
+  EXPECT_EQ(a.condition.sideslip, b.condition.sideslip);
+  expect_same(a.v_body, b.v_body, "trim.v_body");
+  expect_same(a.omega_body, b.omega_body, "trim.omega_body");
+  expect_same(a.attitude, b.attitude, "trim.attitude");
+  expect_same(a.controls, b.controls, "trim.controls");
+  EXPECT_EQ(a.power_required, b.power_required);
+  EXPECT_EQ(a.load_factor, b.load_factor);
+  expect_same(a.report, b.report);
+}
+
+void expect_same(const library::Maneuver& a, const library::Maneuver& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.from_trim, b.from_trim);
+  EXPECT_EQ(a.to_trim, b.to_trim);
+  EXPECT_EQ(a.duration, b.duration);
+  expect_same(a.delta_r_local, b.delta_r_local, "maneuver.delta_r_local");
+  EXPECT_EQ(a.delta_rotation, b.delta_rotation);
+  EXPECT_EQ(a.delta_chi, b.delta_chi);
+  EXPECT_EQ(a.max_load_factor, b.max_load_factor);
+  EXPECT_EQ(a.n_max, b.n_max);
+  expect_same(a.report, b.report);
+  EXPECT_EQ(a.verification, b.verification);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const library::ManeuverSample& s = a.samples[k];
+    const library::ManeuverSample& q = b.samples[k];
+    EXPECT_EQ(s.t, q.t) << "sample " << k;
+    expect_same(s.r_local, q.r_local, "sample.r_local");
+    expect_same(s.v_body, q.v_body, "sample.v_body");
+    expect_same(s.omega_body, q.omega_body, "sample.omega_body");
+    expect_same(s.attitude, q.attitude, "sample.attitude");
+    expect_same(s.controls, q.controls, "sample.controls");
+    EXPECT_EQ(s.load_factor, q.load_factor) << "sample " << k;
+  }
+}
+
+TEST(LibraryConvert, LibcoreToIdlToLibcoreGivesEveryFieldBack) {
+  const library::MotionLibrary lib = distinct_library();
+  const library::MotionLibrary back = from_idl(to_idl(lib));
+  EXPECT_EQ(back.library_id, lib.library_id);
+  EXPECT_EQ(back.vehicle_name, lib.vehicle_name);
+  EXPECT_EQ(back.revision, lib.revision);
+  ASSERT_EQ(back.trims.size(), lib.trims.size());
+  for (std::size_t i = 0; i < lib.trims.size(); ++i) expect_same(back.trims[i], lib.trims[i]);
+  ASSERT_EQ(back.maneuvers.size(), lib.maneuvers.size());
+  for (std::size_t i = 0; i < lib.maneuvers.size(); ++i) {
+    expect_same(back.maneuvers[i], lib.maneuvers[i]);
+  }
+  EXPECT_TRUE(back == lib);
+}
+
+TEST(LibraryConvert, IdlToLibcoreToIdlKeepsTheSampleAndDerivesTheRest) {
+  const helix::MotionLibrary idl = to_idl(distinct_library());
+  const helix::MotionLibrary again = to_idl(from_idl(idl));
+  EXPECT_TRUE(again == idl);  // generated operator==: every field of every nested struct
+  EXPECT_EQ(idl.schema_version(), helix::SCHEMA_VERSION);
+  EXPECT_EQ(idl.n_max(), helix::DEFAULT_N_MAX);
+  for (const helix::TrimPrimitive& t : idl.trims()) {
+    const Vec3d v_ned = alpha_321(from_idl(t.attitude())) * from_idl(t.v_body());
+    EXPECT_LT((from_idl(t.v_ned()) - v_ned).norm(), 1e-12 * v_ned.norm()) << t.name();
+  }
+}
+
+TEST(LibraryConvert, FlightConditionAndSolverReportRoundTrip) {
+  Distinct d;
+  const vehicle::FlightCondition c = condition(d);
+  const vehicle::FlightCondition c2 = from_idl(to_idl(c));
+  EXPECT_EQ(c2.speed, c.speed);
+  EXPECT_EQ(c2.climb_rate, c.climb_rate);
+  EXPECT_EQ(c2.turn_rate, c.turn_rate);
+  EXPECT_EQ(c2.altitude, c.altitude);
+  EXPECT_EQ(c2.sideslip, c.sideslip);
+  const library::SolverReport r = report(d, true);
+  expect_same(from_idl(to_idl(r)), r);
+}
+
+std::string refusal(const helix::MotionLibrary& sample) {
   try {
     from_idl(sample);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
-  return "accepted";
+  return "";
 }
 
-library::MotionLibrary turning_library() {
-  library::MotionLibrary lib = fx::small_library();
-  lib.trims[1].condition.turn_rate = -0.15;
-  lib.trims[1].condition.climb_rate = 1.5;
-  lib.trims[1].condition.altitude = 250.0;
-  lib.trims[1].condition.sideslip = fx::kNegZero;
-  lib.trims[1].omega_body = library::Vec3d(0.01, -0.04, -0.14);
-  lib.trims[1].attitude = {0.0, -0.02, -0.2};
-  lib.trims[1].controls = {-0.005, 0.03, 0.21, 0.09};
-  lib.trims[1].power_required = 8.5e5;
-  lib.trims[1].report = {true, 9, 2, 3, 1e-11, 0.0, 0.5, 0.002};
-  lib.maneuvers[0].verification = {true, 0.01, 0.02, 0.03, 0.04, 0.05};
-  return lib;
-}
-
-TEST(LibraryConvert, EveryFieldSurvivesTheRoundTrip) {
-  const library::MotionLibrary lib = turning_library();
-  const helix::MotionLibrary sample = to_idl(lib);
-  EXPECT_EQ(sample.schema_version(), helix::SCHEMA_VERSION);
-  EXPECT_EQ(sample.trims()[1].condition().turn_rate(), -0.15);
-  EXPECT_EQ(from_idl(sample), lib);
-}
-
-TEST(LibraryConvert, AnUnsoundSampleIsRefusedWithTheReason) {
-  const helix::MotionLibrary good = to_idl(fx::small_library());
-  ASSERT_EQ(rejection_of(good), "accepted");
-  const std::string prefix = "motion library sample: invalid library: ";
-
-  helix::MotionLibrary bad = good;
-  bad.maneuvers()[0].delta_rotation().m()[0] = 2.0;
-  EXPECT_EQ(rejection_of(bad).rfind(prefix + "maneuvers[0] (id 1 \"a->b\"): delta_rotation is not "
-                                             "a rotation",
-                                    0),
-            0u)
-      << rejection_of(bad);
-
-  bad = good;
-  bad.trims()[1].id(1);  // and maneuver 1 now arrives at a trim 2 that is not there
-  EXPECT_EQ(rejection_of(bad),
-            prefix + "trims[1] (id 1 \"b\"): duplicate trim id 1 (also trims[0]) (and 1 more)");
-
-  bad = good;
-  bad.maneuvers()[0].to_trim_id(9);
-  EXPECT_EQ(rejection_of(bad), prefix +
-                                   "maneuvers[0] (id 1 \"a->b\"): to_trim 9 is not a trim of the "
-                                   "library (dangling trim id)");
-
-  bad = good;
-  bad.maneuvers()[0].duration(-4.0);
-  EXPECT_EQ(
-      rejection_of(bad).rfind(prefix + "maneuvers[0] (id 1 \"a->b\"): duration is negative", 0), 0u)
-      << rejection_of(bad);
-
-  bad = good;
-  bad.maneuvers()[0].samples()[1].load_factor(std::numeric_limits<double>::quiet_NaN());
-  EXPECT_EQ(rejection_of(bad),
-            prefix + "maneuvers[0] (id 1 \"a->b\").samples[1]: load_factor is nan");
-
-  bad = good;
-  bad.trims()[0].condition().speed(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(rejection_of(bad), prefix + "trims[0] (id 1 \"a\"): condition.speed is inf");
-
-  bad = good;
-  bad.schema_version(helix::SCHEMA_VERSION + 1);
-  EXPECT_NE(rejection_of(bad).find("schema version"), std::string::npos);
+TEST(LibraryConvert, UnusableSamplesAreRefusedNamingTheField) {
+  const helix::MotionLibrary good = to_idl(distinct_library());
+  ASSERT_EQ(refusal(good), "");
+  const std::string invalid = "motion library sample: invalid library: ";
+  const auto expect_refused = [&](const helix::MotionLibrary& bad, const std::string& record,
+                                  const std::string& problem) {
+    const std::string why = refusal(bad);
+    EXPECT_EQ(why.rfind(invalid + record, 0), 0u) << why;
+    EXPECT_NE(why.find(problem), std::string::npos) << why;
+  };
+  helix::MotionLibrary old = good;
+  old.schema_version(helix::SCHEMA_VERSION - 1);
+  EXPECT_NE(refusal(old).find("schema version"), std::string::npos) << refusal(old);
+  helix::MotionLibrary dangling = good;
+  dangling.maneuvers()[1].to_trim_id(77);
+  expect_refused(dangling, "maneuvers[1] (id ",
+                 "to_trim 77 is not a trim of the library (dangling trim id)");
+  helix::MotionLibrary nan = good;
+  nan.maneuvers()[0].duration(std::numeric_limits<double>::quiet_NaN());
+  expect_refused(nan, "maneuvers[0] (id ", "duration is nan");
+  helix::MotionLibrary nan_trim = good;
+  nan_trim.trims()[0].attitude().theta(std::numeric_limits<double>::infinity());
+  expect_refused(nan_trim, "trims[0] (id ", "attitude.theta is inf");
+  helix::MotionLibrary not_rotation = good;
+  not_rotation.maneuvers()[0].delta_rotation().m()[0] = 2.0;
+  expect_refused(not_rotation, "maneuvers[0] (id ", "delta_rotation is not a rotation");
+  helix::MotionLibrary duplicate = good;
+  duplicate.trims()[1].id(good.trims()[0].id());
+  expect_refused(duplicate, "trims[1] (id ", "duplicate trim id");
+  helix::MotionLibrary negative = good;
+  negative.trims()[1].condition().speed(-3.0);
+  expect_refused(negative, "trims[1] (id ", "condition.speed is negative (-3)");
+  helix::MotionLibrary late = good;
+  late.maneuvers()[1].samples()[1].t(-1.0);
+  expect_refused(late, "maneuvers[1] (id ", ".samples[1]: t is negative (-1)");
 }
 
 }  // namespace
-}  // namespace helix::convert
+}  // namespace helix::convert::test
