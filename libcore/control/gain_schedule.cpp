@@ -128,6 +128,7 @@ void save_gain_schedule(const GainSchedule& s, const std::string& path) {
   out << YAML::Key << "period" << YAML::Value << c.period;
   emit_array(out, "kp", c.kp);
   emit_array(out, "ki", c.ki);
+  emit_array(out, "kd", c.kd);
   out << YAML::Key << "kp_heading" << YAML::Value << c.kp_heading;
   out << YAML::Key << "ki_heading" << YAML::Value << c.ki_heading;
   emit_array(out, "max_correction", c.max_correction);
@@ -194,6 +195,7 @@ GainSchedule load_gain_schedule(const std::string& path) {
   s.compensator.period = number(c, "period", cw);
   s.compensator.kp = numbers<3>(c, "kp", cw);
   s.compensator.ki = numbers<3>(c, "ki", cw);
+  s.compensator.kd = numbers<3>(c, "kd", cw);
   s.compensator.kp_heading = number(c, "kp_heading", cw);
   s.compensator.ki_heading = number(c, "ki_heading", cw);
   s.compensator.max_correction = numbers<4>(c, "max_correction", cw);

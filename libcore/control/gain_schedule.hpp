@@ -18,13 +18,15 @@ namespace helix::control {
 // (along b1), A1 (b2) and theta0_mr (b3), and on the track error through theta0_tr, at 1 Hz.
 struct CompensatorGains {
   double period = 1.0;  // s, the outer loop's update period
-  // Proportional [rad/m] and integral [rad/(m s)] gains along b1, b2, b3. The lateral position
-  // acts through the bank and the track, so its loop is damped by the heading's proportional
-  // gain; small lateral and heading integrators (larger ones oscillate: docs/control.md).
-  std::array<double, 3> kp{0.004, 0.001, 0.01};
-  std::array<double, 3> ki{0.0005, 0.00002, 0.002};
-  double kp_heading = 0.3;    // rad/rad
-  double ki_heading = 0.001;  // rad/(rad s)
+  // Proportional [rad/m], integral [rad/(m s)] and derivative [rad/(m/s)] gains along b1, b2,
+  // b3. The derivative term is not in (67): the lateral drift acts through bank and track (a
+  // double integrator) and a PI alone cannot damp it. The heading gains are small: at speed
+  // the tail rotor mostly makes side-slip, which drifts the vehicle (docs/control.md).
+  std::array<double, 3> kp{0.004, 0.004, 0.01};
+  std::array<double, 3> ki{0.0005, 0.0002, 0.002};
+  std::array<double, 3> kd{0.0, 0.03, 0.0};
+  double kp_heading = 0.02;  // rad/rad
+  double ki_heading = 0.0;   // rad/(rad s)
   // Bound of each correction (B1, A1, theta0_mr, theta0_tr) [rad]: the anti-windup limit.
   std::array<double, 4> max_correction{0.03, 0.03, 0.03, 0.05};
   bool operator==(const CompensatorGains&) const = default;

@@ -331,6 +331,9 @@ void TrackingController::compensate(const Goal& goal, const VehicleEstimate& e) 
   // (67) along b1 (B1), b2 (A1), b3 (theta0_mr); (68) the track through theta0_tr.
   const double error[4] = {out_.r_body_error.x(), out_.r_body_error.y(), out_.r_body_error.z(),
                            alpha33 * out_.chi_error};
+  const Vec3d v_error = alpha.transpose() * (e.v_ned - goal.v_ned);
+  const double rate[4] = {v_error.x(), v_error.y(), v_error.z(), 0.0};
+  const double kd[4] = {compensator_.kd[0], compensator_.kd[1], compensator_.kd[2], 0.0};
   double* integral[4] = {&out_.drift_integral.x(), &out_.drift_integral.y(),
                          &out_.drift_integral.z(), &out_.chi_integral};
   const double kp[4] = {compensator_.kp[0], compensator_.kp[1], compensator_.kp[2],
@@ -342,7 +345,8 @@ void TrackingController::compensate(const Goal& goal, const VehicleEstimate& e) 
   for (int i = 0; i < 4; ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
     const double integrated = *integral[i] + error[i] * period;
-    const double wanted = -correction_sign_[si] * (kp[i] * error[i] + ki[i] * integrated);
+    const double wanted =
+        -correction_sign_[si] * (kp[i] * error[i] + ki[i] * integrated + kd[i] * rate[i]);
     const double bound = compensator_.max_correction[si];
     // Anti-windup: the integrator moves only while the correction is inside its bound.
     if (std::abs(wanted) <= bound) *integral[i] = integrated;

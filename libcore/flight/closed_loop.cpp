@@ -33,7 +33,13 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
                       std::span<const smoother::PlannedPrimitive> primitives,
                       const FlightOptions& options) {
   FlightResult result;
-  control::TrackingController c(params, library, gains, controller, samples.size() + 1,
+  // Divergence is judged by the objective limits below, not by the controller's own failsafe
+  // bounds (the same for every plan flown).
+  control::ControllerConfig config = controller;
+  config.max_position_error =
+      std::max(config.max_position_error, 2.0 * options.divergence.position_error);
+  config.max_attitude_error = INFINITY;
+  control::TrackingController c(params, library, gains, config, samples.size() + 1,
                                 primitives.size() + 1);
   const control::ControlStatus planned = c.set_plan(samples, primitives);
   if (!planned.ok()) {
@@ -65,7 +71,7 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
     const control::ControlOutput& u = c.update(truth_estimate(out->truth), out->time);
     const sim::Truth& t = out->truth;
     const bool tracking = u.mode == control::ControlMode::kTracking;
-    if (tracking || u.trajectory_complete) m.completed = m.completed || u.trajectory_complete;
+    m.completed = m.completed || u.trajectory_complete;
     // Figures over the plan only (TRACKING); the hold after the end is flown but not scored.
     if (tracking) {
       const double e_r = u.r_ned_error.norm();

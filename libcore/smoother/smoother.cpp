@@ -529,8 +529,8 @@ bool Smoother::push_trim(const library::Trim& trim, double duration, Role role, 
              kinematics::rotation_integral_about_down(turned) * trim.v_ned() * duration;
   pose_chi_ += turned;
   pose_t_ += duration;
-  p.r_ned_exit = pose_r_;
-  p.chi_exit = pose_chi_;
+  p->r_ned_exit = pose_r_;
+  p->chi_exit = pose_chi_;
   return true;
 }
 
@@ -544,8 +544,8 @@ bool Smoother::push_maneuver(const library::Maneuver& maneuver, Role role, int w
   pose_r_ += kinematics::rotation_about_down(pose_chi_) * maneuver.delta_r_local;
   pose_chi_ += maneuver.delta_chi;
   pose_t_ += maneuver.duration;
-  p.r_ned_exit = pose_r_;
-  p.chi_exit = pose_chi_;
+  p->r_ned_exit = pose_r_;
+  p->chi_exit = pose_chi_;
   return true;
 }
 

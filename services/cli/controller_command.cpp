@@ -2,6 +2,7 @@
 // with their report and gains file, and the closed loop of section IV-B flown in-process on a
 // mission (libcore sim + controller, lock-step, no DDS) with the figures of section IV-C.
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -35,6 +36,8 @@ struct ControllerOptions {
   bool quiet_sim = false;
   bool no_compensator = false;
   bool json = false;
+  std::string trace;
+  std::vector<double> compensator;  // kp x y z heading, ki x y z heading
 };
 
 vehicle::VehicleParams load_vehicle(const std::string& path) {
@@ -107,6 +110,26 @@ void run_gains(const ControllerOptions& o) {
   }
 }
 
+// One row per trace sample: t, r, r*, y, y*, n, n*, u, mode (SI, rad).
+void write_trace(const std::vector<flight::TraceSample>& trace, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw CliError(path + ": cannot open for writing");
+  f << "t,n,e,d,n_goal,e_goal,d_goal";
+  for (const char* name : ct::kOutputNames) f << ',' << name;
+  for (const char* name : ct::kOutputNames) f << ',' << name << "_goal";
+  f << ",load_factor,load_factor_goal,a1,b1,theta0_mr,theta0_tr,mode\n";
+  f << std::setprecision(10);
+  for (const flight::TraceSample& s : trace) {
+    f << s.t << ',' << s.r_ned.x() << ',' << s.r_ned.y() << ',' << s.r_ned.z() << ','
+      << s.r_goal.x() << ',' << s.r_goal.y() << ',' << s.r_goal.z();
+    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y(i);
+    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y_goal(i);
+    f << ',' << s.load_factor << ',' << s.load_factor_goal << ',' << s.controls.a1 << ','
+      << s.controls.b1 << ',' << s.controls.theta0_mr << ',' << s.controls.theta0_tr << ','
+      << ct::to_string(s.mode) << '\n';
+  }
+}
+
 void run_fly(const ControllerOptions& o) {
   const vehicle::VehicleParams params = load_vehicle(o.vehicle);
   const library::MotionLibrary lib = load_library(o.library);
@@ -117,6 +140,15 @@ void run_fly(const ControllerOptions& o) {
     ct::check_gains_match(gains, lib);
   } catch (const ct::GainScheduleError& e) {
     throw CliError(e.what());
+  }
+  if (!o.compensator.empty()) {
+    if (o.compensator.size() != 11) throw CliError("--compensator takes 11 gains");
+    ct::CompensatorGains& c = gains.compensator;
+    c.kp = {o.compensator[0], o.compensator[1], o.compensator[2]};
+    c.kp_heading = o.compensator[3];
+    c.ki = {o.compensator[4], o.compensator[5], o.compensator[6]};
+    c.ki_heading = o.compensator[7];
+    c.kd = {o.compensator[8], o.compensator[9], o.compensator[10]};
   }
   sm::MissionFile file;
   try {
@@ -143,11 +175,12 @@ void run_fly(const ControllerOptions& o) {
                                                  : ct::GainScheduling::kArrivalTrim;
   cc.compensator = !o.no_compensator;
   flight::FlightOptions fo;
-  fo.trace_decimation = 0;
+  fo.trace_decimation = o.trace.empty() ? 0 : 5;
   const flight::FlightResult r =
       flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
                        plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
+  if (!o.trace.empty()) write_trace(r.trace, o.trace);
   const flight::FlightMetrics& m = r.metrics;
   nlohmann::ordered_json rms = nlohmann::ordered_json::object();
   for (int i = 0; i < ct::kOutputs; ++i) {
@@ -198,6 +231,11 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--scheduling", o->scheduling, "arrival | interpolated gains on maneuvers")
       ->check(CLI::IsMember({"arrival", "interpolated"}));
   fly->add_flag("--no-compensator", o->no_compensator, "Without the drift/heading PI (67)-(68)");
+  fly->add_option("--trace", o->trace, "Write the flight's trace (CSV, every 0.1 s) here");
+  fly->add_option("--compensator", o->compensator,
+                  "PI gains (67)-(68): kp along b1, b2, b3, heading, ki the same, kd b1, b2, b3")
+      ->delimiter(',')
+      ->expected(11);
   fly->callback([o] { run_fly(*o); });
 }
 
