@@ -56,3 +56,9 @@ sensors:                     # rate_hz must divide control_rate_hz; delay in con
     delay_steps: 1
     airspeed: {noise_sd: 0.5, bias: 0.0, bias_walk: 0}
     altitude: {noise_sd: 0.3, bias: 1.0, bias_walk: 0}
+
+faults:                      # injected sensor faults (estimator tests, `helix estimator evaluate`)
+  gnss_outage: {start: 0.0, duration: 0.0}      # s: no GNSS fix taken in [start, start + duration); 0 = none
+  gnss_jump: {time: 0.0, offset: [0, 0, 0]}     # s, m NED: the first fix at or after `time` offset once (outlier)
+  gnss_offset: {time: 0.0, offset: [0, 0, 0]}   # s, m NED: every fix from `time` on offset (a real change)
+  imu_freeze: {start: 0.0, duration: 0.0}       # s: the IMU repeats its last values in [start, start + duration)

@@ -27,13 +27,20 @@ class ScalarError {
  public:
   double measure(const ScalarNoise& noise, double truth, double period, Rng& rng) {
     const double value = truth + noise.bias + walk_ + noise.noise_sd * rng.normal();
+    last_walk_ = walk_;
     if (noise.bias_walk > 0.0) walk_ += noise.bias_walk * std::sqrt(period) * rng.normal();
     return value;
   }
-  void reset() { walk_ = 0.0; }
+  void reset() {
+    walk_ = 0.0;
+    last_walk_ = 0.0;
+  }
+  // The random-walk part of the last measurement.
+  double last_walk() const { return last_walk_; }
 
  private:
   double walk_ = 0.0;
+  double last_walk_ = 0.0;
 };
 
 class VectorError {
@@ -48,6 +55,9 @@ class VectorError {
   }
   void reset() {
     for (ScalarError& a : axes_) a.reset();
+  }
+  Vec3 last_walk() const {
+    return Vec3(axes_[0].last_walk(), axes_[1].last_walk(), axes_[2].last_walk());
   }
 
  private:

@@ -50,6 +50,10 @@ void Sensors::release(Channel<Sample>& channel, std::uint64_t k, Sample* out) {
 
 const SensorFrame& Sensors::update(const Truth& truth) {
   const std::uint64_t k = truth.step;
+  const SensorFaults& faults = config_.faults;
+  const auto inside = [&truth](double start, double duration) {
+    return duration > 0.0 && truth.time >= start && truth.time < start + duration;
+  };
   if (imu_.due(k)) {
     ImuSample s;
     s.step = k;
@@ -58,14 +62,26 @@ const SensorFrame& Sensors::update(const Truth& truth) {
         config_.imu.specific_force, truth.specific_force_body, imu_.period_s, imu_.rng);
     s.angular_rate_body = gyro_error_.measure(config_.imu.angular_rate, truth.state.omega_body,
                                               imu_.period_s, imu_.rng);
+    if (inside(faults.imu_freeze_start, faults.imu_freeze_duration) && k > 0) {
+      s.specific_force_body = last_imu_.specific_force_body;
+      s.angular_rate_body = last_imu_.angular_rate_body;
+    }
+    last_imu_ = s;
     imu_.line.push(k + imu_.delay, s);
   }
-  if (gnss_.due(k)) {
+  if (gnss_.due(k) && !inside(faults.gnss_outage_start, faults.gnss_outage_duration)) {
     GnssSample s;
     s.step = k;
     s.time = truth.time;
     s.position_ned = position_error_.measure(config_.gnss.position, truth.state.r_ned,
                                              gnss_.period_s, gnss_.rng);
+    if (!faults.gnss_jump.isZero() && !gnss_jumped_ && truth.time >= faults.gnss_jump_time) {
+      s.position_ned += faults.gnss_jump;
+      gnss_jumped_ = true;
+    }
+    if (!faults.gnss_offset.isZero() && truth.time >= faults.gnss_offset_time) {
+      s.position_ned += faults.gnss_offset;
+    }
     s.velocity_ned = velocity_error_.measure(config_.gnss.velocity, truth.velocity_ned,
                                              gnss_.period_s, gnss_.rng);
     gnss_.line.push(k + gnss_.delay, s);
@@ -93,6 +109,18 @@ const SensorFrame& Sensors::update(const Truth& truth) {
   release(heading_, k, &frame_.heading);
   release(air_data_, k, &frame_.air_data);
   return frame_;
+}
+
+SensorErrors Sensors::errors() const {
+  SensorErrors e;
+  e.specific_force = config_.imu.specific_force.bias + accel_error_.last_walk();
+  e.angular_rate = config_.imu.angular_rate.bias + gyro_error_.last_walk();
+  e.gnss_position = config_.gnss.position.bias + position_error_.last_walk();
+  e.gnss_velocity = config_.gnss.velocity.bias + velocity_error_.last_walk();
+  e.heading = config_.heading.heading.bias + heading_error_.last_walk();
+  e.airspeed = config_.air_data.airspeed.bias + airspeed_error_.last_walk();
+  e.baro_altitude = config_.air_data.altitude.bias + altitude_error_.last_walk();
+  return e;
 }
 
 }  // namespace helix::sim

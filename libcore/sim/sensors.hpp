@@ -51,11 +51,37 @@ struct AirDataConfig {
   ScalarNoise altitude{0.3, 1.0, 0.0};
 };
 
+// Injected sensor faults (estimator tests and evaluations); none by default. Times are sim
+// times of the measured truth (sample stamps).
+struct SensorFaults {
+  double gnss_outage_start = 0.0;     // s: no GNSS fix is taken in [start, start + duration)
+  double gnss_outage_duration = 0.0;  // s, 0 = none
+  double gnss_jump_time = 0.0;        // s: the first fix at or after it is offset once (outlier)
+  Vec3 gnss_jump = Vec3::Zero();      // m, NED, zero = none
+  double gnss_offset_time = 0.0;      // s: every fix from then on is offset (a real change)
+  Vec3 gnss_offset = Vec3::Zero();    // m, NED, zero = none
+  double imu_freeze_start = 0.0;  // s: the IMU repeats its last values in [start, start + duration)
+  double imu_freeze_duration = 0.0;  // s, 0 = none
+};
+
 struct SensorsConfig {
   ImuConfig imu;
   GnssConfig gnss;
   HeadingConfig heading;
   AirDataConfig air_data;
+  SensorFaults faults;
+};
+
+// The error each channel adds besides white noise (constant bias + random walk), as applied to
+// the last sample taken: the truth of the biases an estimator estimates.
+struct SensorErrors {
+  Vec3 specific_force = Vec3::Zero();  // m/s^2
+  Vec3 angular_rate = Vec3::Zero();    // rad/s
+  Vec3 gnss_position = Vec3::Zero();   // m
+  Vec3 gnss_velocity = Vec3::Zero();   // m/s
+  double heading = 0.0;                // rad
+  double airspeed = 0.0;               // m/s
+  double baro_altitude = 0.0;          // m
 };
 
 // `time` is the sim time of the truth that was measured; `valid` is true at the step where a new
@@ -109,6 +135,7 @@ class Sensors {
   // Samples the truth of step k (if due) and releases what is due at step k.
   const SensorFrame& update(const Truth& truth);
   const SensorFrame& frame() const { return frame_; }
+  SensorErrors errors() const;
 
  private:
   template <class Sample>
@@ -134,6 +161,8 @@ class Sensors {
   Channel<AirDataSample> air_data_;
   VectorError accel_error_, gyro_error_, position_error_, velocity_error_;
   ScalarError heading_error_, airspeed_error_, altitude_error_;
+  bool gnss_jumped_ = false;
+  ImuSample last_imu_;
   SensorFrame frame_;
 };
 

@@ -133,6 +133,28 @@ void read_sensors(const Reader& r, const YAML::Node& root, SensorsConfig* s) {
   }
 }
 
+void read_faults(const Reader& r, const YAML::Node& root, SensorFaults* f) {
+  const YAML::Node n =
+      child(r, root, "", "faults", {"gnss_outage", "gnss_jump", "gnss_offset", "imu_freeze"});
+  if (!n) return;
+  if (const YAML::Node o = child(r, n, "faults", "gnss_outage", {"start", "duration"})) {
+    r.read(o, "faults.gnss_outage", "start", &f->gnss_outage_start);
+    r.read(o, "faults.gnss_outage", "duration", &f->gnss_outage_duration);
+  }
+  if (const YAML::Node j = child(r, n, "faults", "gnss_jump", {"time", "offset"})) {
+    r.read(j, "faults.gnss_jump", "time", &f->gnss_jump_time);
+    r.read_vec3(j, "faults.gnss_jump", "offset", &f->gnss_jump);
+  }
+  if (const YAML::Node j = child(r, n, "faults", "gnss_offset", {"time", "offset"})) {
+    r.read(j, "faults.gnss_offset", "time", &f->gnss_offset_time);
+    r.read_vec3(j, "faults.gnss_offset", "offset", &f->gnss_offset);
+  }
+  if (const YAML::Node o = child(r, n, "faults", "imu_freeze", {"start", "duration"})) {
+    r.read(o, "faults.imu_freeze", "start", &f->imu_freeze_start);
+    r.read(o, "faults.imu_freeze", "duration", &f->imu_freeze_duration);
+  }
+}
+
 void read_integrator(const Reader& r, const YAML::Node& root, IntegratorConfig* c) {
   const YAML::Node n = child(r, root, "", "integrator",
                              {"method", "relative_tolerance", "abs_tol", "max_internal_steps",
@@ -251,6 +273,17 @@ void validate(const SimConfig& c, const std::string& o) {
   check(o, std::isfinite(t.min_airspeed) && t.min_airspeed > 0.0, "turbulence.min_airspeed",
         "must be > 0");
   check(o, c.wind_ned.allFinite(), "wind_ned", "must be finite");
+  const SensorFaults& f = c.sensors.faults;
+  check(o, std::isfinite(f.gnss_outage_start), "faults.gnss_outage.start", "must be finite");
+  check(o, std::isfinite(f.gnss_outage_duration) && f.gnss_outage_duration >= 0.0,
+        "faults.gnss_outage.duration", "must be >= 0 (0 = none)");
+  check(o, std::isfinite(f.gnss_jump_time), "faults.gnss_jump.time", "must be finite");
+  check(o, f.gnss_jump.allFinite(), "faults.gnss_jump.offset", "must be finite");
+  check(o, std::isfinite(f.gnss_offset_time), "faults.gnss_offset.time", "must be finite");
+  check(o, f.gnss_offset.allFinite(), "faults.gnss_offset.offset", "must be finite");
+  check(o, std::isfinite(f.imu_freeze_start), "faults.imu_freeze.start", "must be finite");
+  check(o, std::isfinite(f.imu_freeze_duration) && f.imu_freeze_duration >= 0.0,
+        "faults.imu_freeze.duration", "must be >= 0 (0 = none)");
   check(o, std::isfinite(c.environment.gravity) && c.environment.gravity > 0.0,
         "environment.gravity", "must be > 0");
   check(o, std::isfinite(c.environment.temperature_offset), "environment.temperature_offset",
@@ -293,12 +326,13 @@ SimConfig parse_sim_config(const std::string& text, const std::string& origin) {
   const Reader r(origin);
   r.keys(root, "",
          {"control_rate_hz", "seed", "integrator", "actuators", "sensors", "turbulence", "wind_ned",
-          "environment"});
+          "environment", "faults"});
   r.read(root, "", "control_rate_hz", &c.control_rate_hz);
   r.read(root, "", "seed", &c.seed);
   read_integrator(r, root, &c.integrator);
   read_actuators(r, root, &c.actuators);
   read_sensors(r, root, &c.sensors);
+  read_faults(r, root, &c.sensors.faults);
   if (const YAML::Node t =
           child(r, root, "", "turbulence",
                 {"enabled", "wind_speed_6m", "probability_of_exceedance", "min_airspeed"})) {

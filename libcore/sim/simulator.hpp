@@ -54,6 +54,8 @@ class Simulator {
   const StepOutput& output() const { return output_; }
   const SimConfig& config() const { return config_; }
   IntegratorStats integrator_stats() const { return integrator_->stats(); }
+  // The sensors' current bias + random-walk errors (truth for an estimator's bias states).
+  SensorErrors sensor_errors() const { return sensors_.errors(); }
 
  private:
   void update_truth();

@@ -7,8 +7,10 @@ add_executable(helix
   model_command.cpp
   library_command.cpp
   library_remote_command.cpp
-  plan_command.cpp)
+  plan_command.cpp
+  estimator_command.cpp)
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library
-  helix_library_runner helix_convert helix_smoother CLI11::CLI11 nlohmann_json::nlohmann_json helix_warnings)
+  helix_library_runner helix_convert helix_smoother helix_evaluation CLI11::CLI11 nlohmann_json::nlohmann_json helix_warnings)
+target_compile_definitions(helix PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}")
 install(TARGETS helix RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

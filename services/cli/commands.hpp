@@ -20,5 +20,6 @@ void add_library_command(CLI::App& app);     // library_command.cpp
 // `helix library fetch | request` (over DDS), added to the library subcommand.
 void add_library_remote_commands(CLI::App& library);  // library_remote_command.cpp
 void add_plan_command(CLI::App& app);                 // plan_command.cpp
+void add_estimator_command(CLI::App& app);            // estimator_command.cpp
 
 }  // namespace helix::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   helix::cli::add_model_command(app);
   helix::cli::add_library_command(app);
   helix::cli::add_plan_command(app);
+  helix::cli::add_estimator_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,249 @@
+#include "estimator/estimator_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <variant>
+#include <vector>
+
+namespace helix::estimator {
+
+namespace {
+
+void check(const std::string& origin, bool ok, const std::string& field, const std::string& what) {
+  if (!ok) throw EstimatorConfigError(origin + ": " + field + ": " + what);
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
+bool positive(const Vec3& v) { return v.allFinite() && v.minCoeff() > 0.0; }
+bool non_negative(const Vec3& v) { return v.allFinite() && v.minCoeff() >= 0.0; }
+
+// Every YAML key: its dotted path and the field it sets (the table is the schema).
+using Target = std::variant<double*, Vec3*, int*, bool*, std::string*, std::uint32_t*>;
+struct Field {
+  const char* path;
+  Target target;
+};
+
+std::vector<Field> fields(EstimatorConfig& c) {
+  return {
+      {"vehicle_id", &c.vehicle_id},
+      {"schema_version", &c.schema_version},
+      {"gravity", &c.gravity},
+      {"delay_max", &c.delay_max},
+      {"delayed_fusion", &c.delayed_fusion},
+      {"imu.rate_hz", &c.imu.rate_hz},
+      {"imu.specific_force_sd", &c.imu.specific_force_sd},
+      {"imu.angular_rate_sd", &c.imu.angular_rate_sd},
+      {"imu.sample_change_factor", &c.imu.sample_change_factor},
+      {"imu.accel_bias_sd", &c.imu.accel_bias_sd},
+      {"imu.gyro_bias_sd", &c.imu.gyro_bias_sd},
+      {"imu.accel_bias_walk", &c.imu.accel_bias_walk},
+      {"imu.gyro_bias_walk", &c.imu.gyro_bias_walk},
+      {"imu.stale_periods", &c.imu.stale_periods},
+      {"imu.max_gap", &c.imu.max_gap},
+      {"imu.frozen_samples", &c.imu.frozen_samples},
+      {"imu.max_angular_rate", &c.imu.max_angular_rate},
+      {"imu.max_specific_force", &c.imu.max_specific_force},
+      {"gnss.position_sd", &c.gnss.position_sd},
+      {"gnss.velocity_sd", &c.gnss.velocity_sd},
+      {"gnss.min_position_sd", &c.gnss.min_position_sd},
+      {"gnss.min_velocity_sd", &c.gnss.min_velocity_sd},
+      {"gnss.position_walk", &c.gnss.position_walk},
+      {"gnss.position_bias_sd", &c.gnss.position_bias_sd},
+      {"gnss.antenna_body", &c.gnss.antenna_body},
+      {"gnss.position_gate", &c.gnss.position_gate},
+      {"gnss.velocity_gate", &c.gnss.velocity_gate},
+      {"gnss.timeout", &c.gnss.timeout},
+      {"gnss.reset_after", &c.gnss.reset_after},
+      {"gnss.max_position", &c.gnss.max_position},
+      {"gnss.max_velocity", &c.gnss.max_velocity},
+      {"heading.sd", &c.heading.sd},
+      {"heading.min_sd", &c.heading.min_sd},
+      {"heading.bias_sd", &c.heading.bias_sd},
+      {"heading.bias_walk", &c.heading.bias_walk},
+      {"heading.gate", &c.heading.gate},
+      {"heading.timeout", &c.heading.timeout},
+      {"air_data.airspeed_sd", &c.air_data.airspeed_sd},
+      {"air_data.baro_sd", &c.air_data.baro_sd},
+      {"air_data.baro_bias_sd", &c.air_data.baro_bias_sd},
+      {"air_data.baro_bias_walk", &c.air_data.baro_bias_walk},
+      {"air_data.airspeed_gate", &c.air_data.airspeed_gate},
+      {"air_data.baro_gate", &c.air_data.baro_gate},
+      {"air_data.min_airspeed", &c.air_data.min_airspeed},
+      {"air_data.max_airspeed", &c.air_data.max_airspeed},
+      {"air_data.min_altitude", &c.air_data.min_altitude},
+      {"air_data.max_altitude", &c.air_data.max_altitude},
+      {"air_data.timeout", &c.air_data.timeout},
+      {"wind.sd", &c.wind.sd},
+      {"wind.correlation_time", &c.wind.correlation_time},
+      {"init.tilt_sd", &c.init.tilt_sd},
+      {"init.max_sample_age", &c.init.max_sample_age},
+      {"status.ok_position_sd", &c.status.ok_position_sd},
+      {"status.fail_position_sd", &c.status.fail_position_sd},
+      {"status.ok_velocity_sd", &c.status.ok_velocity_sd},
+      {"status.fail_velocity_sd", &c.status.fail_velocity_sd},
+      {"status.ok_attitude_sd", &c.status.ok_attitude_sd},
+      {"status.fail_attitude_sd", &c.status.fail_attitude_sd},
+  };
+}
+
+// The keys the table allows directly under `prefix` ("" = top level).
+std::string allowed_keys(const std::vector<Field>& table, const std::string& prefix) {
+  std::string list;
+  for (const Field& f : table) {
+    const std::string path = f.path;
+    if (path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string key =
+        path.substr(prefix.size(), path.find('.', prefix.size()) - prefix.size());
+    if (list.find(key) == std::string::npos) list += (list.empty() ? "" : ", ") + key;
+  }
+  return list;
+}
+
+void read_leaf(const std::string& origin, const std::string& path, const YAML::Node& node,
+               const Target& target) {
+  try {
+    if (auto* d = std::get_if<double*>(&target)) {
+      **d = node.as<double>();
+    } else if (auto* v = std::get_if<Vec3*>(&target)) {
+      check(origin, node.IsSequence() && node.size() == 3, path, "must be a list of 3 numbers");
+      for (int i = 0; i < 3; ++i) (**v)[i] = node[i].as<double>();
+    } else if (auto* n = std::get_if<int*>(&target)) {
+      **n = node.as<int>();
+    } else if (auto* b = std::get_if<bool*>(&target)) {
+      **b = node.as<bool>();
+    } else if (auto* s = std::get_if<std::string*>(&target)) {
+      **s = node.as<std::string>();
+    } else if (auto* u = std::get_if<std::uint32_t*>(&target)) {
+      **u = node.as<std::uint32_t>();
+    }
+  } catch (const YAML::Exception&) {
+    check(origin, false, path, "wrong type");
+  }
+}
+
+void read_map(const std::string& origin, const YAML::Node& node, const std::string& prefix,
+              const std::vector<Field>& table) {
+  check(origin, node.IsMap(), prefix.empty() ? "(top level)" : prefix.substr(0, prefix.size() - 1),
+        "must be a mapping");
+  for (const auto& entry : node) {
+    const std::string path = prefix + entry.first.as<std::string>();
+    const Field* leaf = nullptr;
+    bool parent = false;
+    for (const Field& f : table) {
+      leaf = path == f.path ? &f : leaf;
+      parent = parent || std::string(f.path).compare(0, path.size() + 1, path + ".") == 0;
+    }
+    if (leaf != nullptr) {
+      read_leaf(origin, path, entry.second, leaf->target);
+    } else if (parent) {
+      read_map(origin, entry.second, path + ".", table);
+    } else {
+      check(origin, false, path,
+            "unknown key (expected one of: " + allowed_keys(table, prefix) + ")");
+    }
+  }
+}
+
+}  // namespace
+
+void validate(const EstimatorConfig& c, const std::string& o) {
+  check(o, !c.vehicle_id.empty() && c.vehicle_id.size() <= 64, "vehicle_id",
+        "must be 1..64 characters");
+  check(o, positive(c.gravity), "gravity", "must be > 0");
+  check(o, positive(c.delay_max) && c.delay_max <= 2.0, "delay_max", "must be in (0, 2] s");
+  const ImuModel& i = c.imu;
+  check(o, positive(i.rate_hz) && i.rate_hz <= 2000.0, "imu.rate_hz", "must be in (0, 2000]");
+  check(o, positive(i.specific_force_sd), "imu.specific_force_sd", "must be > 0");
+  check(o, positive(i.angular_rate_sd), "imu.angular_rate_sd", "must be > 0");
+  check(o, non_negative(i.sample_change_factor) && i.sample_change_factor <= 10.0,
+        "imu.sample_change_factor", "must be in [0, 10]");
+  check(o, positive(i.accel_bias_sd), "imu.accel_bias_sd", "must be > 0");
+  check(o, positive(i.gyro_bias_sd), "imu.gyro_bias_sd", "must be > 0");
+  check(o, non_negative(i.accel_bias_walk), "imu.accel_bias_walk", "must be >= 0");
+  check(o, non_negative(i.gyro_bias_walk), "imu.gyro_bias_walk", "must be >= 0");
+  check(o, std::isfinite(i.stale_periods) && i.stale_periods > 1.0, "imu.stale_periods",
+        "must be > 1");
+  check(o, positive(i.max_gap) && i.max_gap >= i.stale_periods / i.rate_hz, "imu.max_gap",
+        "must be >= imu.stale_periods / imu.rate_hz");
+  check(o, i.frozen_samples >= 0, "imu.frozen_samples", "must be >= 0 (0 = off)");
+  check(o, positive(i.max_angular_rate), "imu.max_angular_rate", "must be > 0");
+  check(o, positive(i.max_specific_force), "imu.max_specific_force", "must be > 0");
+  const GnssModel& g = c.gnss;
+  check(o, positive(g.position_sd), "gnss.position_sd", "must be > 0");
+  check(o, positive(g.velocity_sd), "gnss.velocity_sd", "must be > 0");
+  check(o, positive(g.min_position_sd), "gnss.min_position_sd", "must be > 0");
+  check(o, positive(g.min_velocity_sd), "gnss.min_velocity_sd", "must be > 0");
+  check(o, non_negative(g.position_walk), "gnss.position_walk", "must be >= 0");
+  check(o, non_negative(g.position_bias_sd), "gnss.position_bias_sd", "must be >= 0");
+  check(o, g.antenna_body.allFinite() && g.antenna_body.norm() < 20.0, "gnss.antenna_body",
+        "must be finite and within 20 m of the CG");
+  check(o, positive(g.position_gate), "gnss.position_gate", "must be > 0");
+  check(o, positive(g.velocity_gate), "gnss.velocity_gate", "must be > 0");
+  check(o, positive(g.timeout), "gnss.timeout", "must be > 0");
+  check(o, positive(g.reset_after), "gnss.reset_after", "must be > 0");
+  check(o, positive(g.max_position), "gnss.max_position", "must be > 0");
+  check(o, positive(g.max_velocity), "gnss.max_velocity", "must be > 0");
+  const HeadingModel& h = c.heading;
+  check(o, positive(h.sd), "heading.sd", "must be > 0");
+  check(o, positive(h.min_sd), "heading.min_sd", "must be > 0");
+  check(o, positive(h.bias_sd), "heading.bias_sd", "must be > 0");
+  check(o, non_negative(h.bias_walk), "heading.bias_walk", "must be >= 0");
+  check(o, positive(h.gate), "heading.gate", "must be > 0");
+  check(o, positive(h.timeout), "heading.timeout", "must be > 0");
+  const AirDataModel& a = c.air_data;
+  check(o, positive(a.airspeed_sd), "air_data.airspeed_sd", "must be > 0");
+  check(o, positive(a.baro_sd), "air_data.baro_sd", "must be > 0");
+  check(o, positive(a.baro_bias_sd), "air_data.baro_bias_sd", "must be > 0");
+  check(o, non_negative(a.baro_bias_walk), "air_data.baro_bias_walk", "must be >= 0");
+  check(o, positive(a.airspeed_gate), "air_data.airspeed_gate", "must be > 0");
+  check(o, positive(a.baro_gate), "air_data.baro_gate", "must be > 0");
+  check(o, positive(a.min_airspeed), "air_data.min_airspeed", "must be > 0");
+  check(o, positive(a.max_airspeed) && a.max_airspeed > a.min_airspeed, "air_data.max_airspeed",
+        "must be > air_data.min_airspeed");
+  check(o,
+        std::isfinite(a.min_altitude) && std::isfinite(a.max_altitude) &&
+            a.max_altitude > a.min_altitude,
+        "air_data.max_altitude", "must be finite and > air_data.min_altitude");
+  check(o, positive(a.timeout), "air_data.timeout", "must be > 0");
+  check(o, positive(c.wind.sd), "wind.sd", "must be > 0");
+  check(o, non_negative(c.wind.correlation_time), "wind.correlation_time",
+        "must be >= 0 (0 = random walk)");
+  check(o, positive(c.init.tilt_sd) && c.init.tilt_sd < 1.0, "init.tilt_sd",
+        "must be in (0, 1) rad");
+  check(o, positive(c.init.max_sample_age), "init.max_sample_age", "must be > 0");
+  const StatusThresholds& s = c.status;
+  check(o, positive(s.ok_position_sd) && s.fail_position_sd > s.ok_position_sd,
+        "status.fail_position_sd", "must be > status.ok_position_sd > 0");
+  check(o, positive(s.ok_velocity_sd) && s.fail_velocity_sd > s.ok_velocity_sd,
+        "status.fail_velocity_sd", "must be > status.ok_velocity_sd > 0");
+  check(o, positive(s.ok_attitude_sd) && s.fail_attitude_sd > s.ok_attitude_sd,
+        "status.fail_attitude_sd", "must be > status.ok_attitude_sd > 0");
+}
+
+EstimatorConfig parse_estimator_config(const std::string& yaml_text, const std::string& origin) {
+  EstimatorConfig c;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw EstimatorConfigError(origin + ": not valid YAML: " + e.what());
+  }
+  if (root && !root.IsNull()) read_map(origin, root, "", fields(c));
+  validate(c, origin);
+  return c;
+}
+
+EstimatorConfig load_estimator_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EstimatorConfigError(path + ": cannot open the estimator configuration");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_estimator_config(text.str(), path);
+}
+
+}  // namespace helix::estimator
