@@ -22,7 +22,7 @@ bool positive(const Vec3& v) { return v.allFinite() && v.minCoeff() > 0.0; }
 bool non_negative(const Vec3& v) { return v.allFinite() && v.minCoeff() >= 0.0; }
 
 // Every YAML key: its dotted path and the field it sets (the table is the schema).
-using Target = std::variant<double*, Vec3*, int*, bool*, std::string*, std::uint32_t*>;
+using Target = std::variant<double*, Vec3*, int*, bool*, std::string*>;
 struct Field {
   const char* path;
   Target target;
@@ -31,7 +31,6 @@ struct Field {
 std::vector<Field> fields(EstimatorConfig& c) {
   return {
       {"vehicle_id", &c.vehicle_id},
-      {"schema_version", &c.schema_version},
       {"gravity", &c.gravity},
       {"delay_max", &c.delay_max},
       {"delayed_fusion", &c.delayed_fusion},
@@ -118,8 +117,6 @@ void read_leaf(const std::string& origin, const std::string& path, const YAML::N
       **b = node.as<bool>();
     } else if (auto* s = std::get_if<std::string*>(&target)) {
       **s = node.as<std::string>();
-    } else if (auto* u = std::get_if<std::uint32_t*>(&target)) {
-      **u = node.as<std::uint32_t>();
     }
   } catch (const YAML::Exception&) {
     check(origin, false, path, "wrong type");

@@ -93,7 +93,9 @@ struct StatusThresholds {
 
 struct EstimatorConfig {
   std::string vehicle_id = "lynx-1";  // samples of other vehicles are rejected
-  std::uint32_t schema_version = 1;   // samples of another contract version are rejected
+  // Samples of another contract version are rejected: helix-estimator sets the contract's
+  // SCHEMA_VERSION (idl/common.idl) here; not a file key.
+  std::uint32_t schema_version = 2;
   double gravity = 9.80665;           // m/s^2, flat non-rotating Earth (the contract's frame)
   double delay_max = 0.2;             // s, fusion horizon (PX4 EKF2_DELAY_MAX)
   bool delayed_fusion = true;         // false: fuse on arrival, ignoring the stamp (comparison)

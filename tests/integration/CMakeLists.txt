@@ -51,3 +51,20 @@ add_test(NAME integration.ReferenceMissionOnACeresLibrary
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
   TIMEOUT 900 LABELS "integration;slow")
+
+# helix-estimator in the lock-step loop with helix-sim (domain 160).
+add_executable(helix_estimator_probe estimator_probe.cpp)
+target_link_libraries(helix_estimator_probe PRIVATE helix_dds helix_evaluation helix_warnings)
+target_compile_definitions(helix_estimator_probe PRIVATE
+  HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data")
+
+add_executable(helix_test_estimator_service estimator_service_test.cpp)
+target_link_libraries(helix_test_estimator_service PRIVATE helix_test_support GTest::gtest_main
+  helix_warnings)
+target_compile_definitions(helix_test_estimator_service PRIVATE
+  HELIX_SIM_PATH="$<TARGET_FILE:helix-sim>"
+  HELIX_ESTIMATOR_PATH="$<TARGET_FILE:helix-estimator>"
+  HELIX_ESTIMATOR_PROBE_PATH="$<TARGET_FILE:helix_estimator_probe>")
+add_dependencies(helix_test_estimator_service helix-sim helix-estimator helix_estimator_probe)
+gtest_discover_tests(helix_test_estimator_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
+  LABELS integration)

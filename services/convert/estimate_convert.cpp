@@ -1,0 +1,155 @@
+#include "estimate_convert.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "sim_convert.hpp"
+
+namespace helix::convert {
+
+namespace {
+
+namespace est = helix::estimator;
+
+template <class Sample>
+est::SampleHeader header_of(const Sample& s) {
+  est::SampleHeader h;
+  const char* id = s.vehicle_id().c_str();
+  const std::size_t n = std::min(std::strlen(id), h.vehicle_id.size() - 1);
+  std::memcpy(h.vehicle_id.data(), id, n);  // the rest stays NUL
+  h.schema_version = s.schema_version();
+  h.stamp = from_idl_time(s.stamp());
+  h.sim_step = s.sim_step();
+  h.sequence_number = s.sequence_number();
+  return h;
+}
+
+est::Vec3 vec(const helix::Vec3& v) { return est::Vec3(v.x(), v.y(), v.z()); }
+
+helix::Vec3 vec(const est::Vec3& v) {
+  helix::Vec3 out;
+  out.x(v.x());
+  out.y(v.y());
+  out.z(v.z());
+  return out;
+}
+
+est::GnssFix fix_of(helix::GnssFixType t) {
+  switch (t) {
+    case helix::GNSS_FIX_TYPE_NONE:
+      return est::GnssFix::kNone;
+    case helix::GNSS_FIX_TYPE_2D:
+      return est::GnssFix::k2d;
+    case helix::GNSS_FIX_TYPE_3D:
+      return est::GnssFix::k3d;
+    case helix::GNSS_FIX_TYPE_DGNSS:
+      return est::GnssFix::kDgnss;
+    case helix::GNSS_FIX_TYPE_RTK_FLOAT:
+      return est::GnssFix::kRtkFloat;
+    case helix::GNSS_FIX_TYPE_RTK_FIXED:
+      return est::GnssFix::kRtkFixed;
+  }
+  return est::GnssFix::kNone;
+}
+
+}  // namespace
+
+est::ImuSample from_idl(const helix::ImuSample& s) {
+  est::ImuSample out;
+  out.header = header_of(s);
+  out.specific_force_body = vec(s.specific_force_body());
+  out.omega_body = vec(s.omega_body());
+  return out;
+}
+
+est::GnssSample from_idl(const helix::GnssSample& s) {
+  est::GnssSample out;
+  out.header = header_of(s);
+  out.fix = fix_of(s.fix_type());
+  out.r_ned = vec(s.r_ned());
+  out.v_ned = vec(s.v_ned());
+  out.r_ned_sigma = vec(s.r_ned_sigma());
+  out.v_ned_sigma = vec(s.v_ned_sigma());
+  return out;
+}
+
+est::HeadingSample from_idl(const helix::HeadingSample& s) {
+  est::HeadingSample out;
+  out.header = header_of(s);
+  out.heading_valid = s.heading_valid();
+  out.heading = s.heading();
+  out.heading_sigma = s.heading_sigma();
+  return out;
+}
+
+est::AirDataSample from_idl(const helix::AirDataSample& s) {
+  est::AirDataSample out;
+  out.header = header_of(s);
+  out.airspeed_valid = s.airspeed_valid();
+  out.airspeed = s.airspeed();
+  out.baro_altitude = s.baro_altitude();
+  return out;
+}
+
+helix::EstimatorStatus to_idl(est::Status status) {
+  switch (status) {
+    case est::Status::kInitialising:
+      return helix::ESTIMATOR_STATUS_INITIALIZING;
+    case est::Status::kOk:
+      return helix::ESTIMATOR_STATUS_VALID;
+    case est::Status::kDegraded:
+      return helix::ESTIMATOR_STATUS_DEGRADED;
+    case est::Status::kFailed:
+      return helix::ESTIMATOR_STATUS_INVALID;
+  }
+  return helix::ESTIMATOR_STATUS_INVALID;
+}
+
+void to_idl(const est::Estimator& e, const std::string& vehicle_id, std::uint64_t sim_step,
+            std::uint64_t sequence, helix::StateEstimate& out) {
+  const est::Estimate& x = e.estimate();
+  out.schema_version(helix::SCHEMA_VERSION);
+  out.vehicle_id(vehicle_id);
+  out.stamp(to_idl_time(x.time));
+  out.sim_step(sim_step);
+  out.sequence_number(sequence);
+  out.status(to_idl(e.status().status));
+  out.r_ned(vec(x.state.r_ned));
+  out.v_ned(vec(x.state.v_ned));
+  out.v_body(vec(x.v_body));
+  out.omega_body(vec(x.omega_body));
+  helix::Euler321 euler;
+  euler.phi(x.attitude_euler.phi);
+  euler.theta(x.attitude_euler.theta);
+  euler.psi(x.attitude_euler.psi);
+  out.attitude(euler);
+  est::Quaternion q = x.state.attitude;
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the contract's w >= 0
+  helix::Quaternion quaternion;
+  quaternion.w(q.w());
+  quaternion.x(q.x());
+  quaternion.y(q.y());
+  quaternion.z(q.z());
+  out.attitude_quaternion(quaternion);
+  out.specific_force_body(vec(x.specific_force_body));
+  out.load_factor(x.load_factor);
+  out.gyro_bias_body(vec(x.state.gyro_bias_body));
+  out.accel_bias_body(vec(x.state.accel_bias_body));
+  out.wind_ned(vec(est::Vec3(x.state.wind_ne.x(), x.state.wind_ne.y(), 0.0)));
+  out.baro_altitude_bias(x.state.baro_bias);
+  out.heading_bias(x.state.heading_bias);
+  out.gnss_position_bias_ned(vec(x.state.gnss_bias_ned));
+  constexpr int n = est::kStates;
+  out.n(n);
+  out.covariance_labels().resize(n);
+  for (int i = 0; i < n; ++i)
+    out.covariance_labels()[static_cast<std::size_t>(i)] =
+        est::kCovarianceLabels[static_cast<std::size_t>(i)];
+  const est::Covariance p = est::euler_covariance(e.covariance(), x.state.attitude);
+  out.covariance().resize(static_cast<std::size_t>(n * n));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) out.covariance()[static_cast<std::size_t>(i * n + j)] = p(i, j);
+  }
+}
+
+}  // namespace helix::convert
