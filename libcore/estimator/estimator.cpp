@@ -989,9 +989,9 @@ void Estimator::evaluate_status(double now) {
 void Estimator::refresh_estimate() {
   estimate_.status = status_.status;
   estimate_.sim_step = newest_sim_step_;
+  estimate_.time = clocks_[index(Stream::kImu)].stamp;
   if (!initialised_ || count_ == 0) return;
   const Slot& s = newest();
-  estimate_.time = s.time;
   estimate_.state = x_;
   const Mat3 alpha = x_.alpha();
   estimate_.attitude_euler = kinematics::euler321_from_dcm(alpha);

@@ -29,3 +29,18 @@ target_compile_definitions(helix_bench_sim_service PRIVATE
   HELIX_SIM_PATH="$<TARGET_FILE:helix-sim>"
   HELIX_SIM_DRIVER_PATH="$<TARGET_FILE:helix_sim_driver>")
 add_dependencies(helix_bench_sim_service helix-sim helix_sim_driver)
+
+add_executable(helix_bench_estimator estimator_bench.cpp)
+target_include_directories(helix_bench_estimator PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(helix_bench_estimator PRIVATE helix_evaluation benchmark::benchmark_main
+  helix_warnings)
+target_compile_definitions(helix_bench_estimator PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}")
+
+add_executable(helix_bench_estimator_service estimator_service_bench.cpp)
+target_include_directories(helix_bench_estimator_service PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(helix_bench_estimator_service PRIVATE helix_test_support helix_evaluation
+  helix_sim_service helix_dds helix_warnings)
+target_compile_definitions(helix_bench_estimator_service PRIVATE
+  HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}"
+  HELIX_ESTIMATOR_PATH="$<TARGET_FILE:helix-estimator>")
+add_dependencies(helix_bench_estimator_service helix-estimator)

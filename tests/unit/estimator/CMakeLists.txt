@@ -8,6 +8,7 @@ add_executable(helix_test_estimator
   allocation_test.cpp
   config_test.cpp
   consistency_test.cpp)
+target_include_directories(helix_test_estimator PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(helix_test_estimator PRIVATE helix_evaluation helix_allocation_counter
   GTest::gtest_main helix_warnings)
 target_compile_definitions(helix_test_estimator PRIVATE

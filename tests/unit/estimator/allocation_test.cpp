@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "allocation_counter.hpp"
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 
 namespace helix::estimator {
 namespace {

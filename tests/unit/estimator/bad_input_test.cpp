@@ -6,7 +6,7 @@
 #include <cstring>
 #include <limits>
 
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 
 namespace helix::estimator {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "evaluation/chi_square.hpp"
 #include "evaluation/monte_carlo.hpp"
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 
 namespace helix::evaluation {
 namespace {

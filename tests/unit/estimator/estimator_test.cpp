@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "evaluation/monte_carlo.hpp"
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 #include "sim/sim_config.hpp"
 
 namespace helix::estimator {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "evaluation/monte_carlo.hpp"
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 
 namespace helix::estimator {
 namespace {

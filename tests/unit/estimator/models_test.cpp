@@ -13,7 +13,7 @@
 #include "estimator/estimator.hpp"
 #include "estimator/measurement_models.hpp"
 #include "estimator/strapdown.hpp"
-#include "flight.hpp"
+#include "estimator_flight.hpp"
 #include "kinematics/euler.hpp"
 #include "kinematics/trim_helix.hpp"
 

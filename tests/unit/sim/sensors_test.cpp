@@ -156,6 +156,54 @@ TEST(Sensors, DelayIsExactToTheStep) {
   }
 }
 
+// Injected faults: no GNSS fix in the outage window, one offset fix at the jump, every fix
+// offset from the offset time on, the IMU repeating its values while frozen. The sensor errors
+// reported are the configured biases plus the walks of the last sample.
+TEST(Sensors, InjectedFaultsAndErrors) {
+  SensorsConfig c = test_config();
+  c.gnss.position = {Vec3::Zero(), Vec3(0.5, 0.0, 0.0), Vec3::Zero()};
+  c.faults.gnss_outage_start = 2.0;
+  c.faults.gnss_outage_duration = 1.0;
+  c.faults.gnss_jump_time = 4.0;
+  c.faults.gnss_jump = Vec3(50.0, 0.0, 0.0);
+  c.faults.gnss_offset_time = 6.0;
+  c.faults.gnss_offset = Vec3(0.0, 20.0, 0.0);
+  c.faults.imu_freeze_start = 8.0;
+  c.faults.imu_freeze_duration = 0.5;
+  Sensors sensors(c, kStep, 3);
+  int fixes_in_outage = 0, jumps = 0, offset = 0, frozen = 0;
+  ImuSample previous;
+  for (std::uint64_t k = 0; k < 500; ++k) {
+    const SensorFrame& f = sensors.update(constant_truth(k));
+    const double t = k * kStep;
+    if (f.gnss.valid) {
+      const Vec3 e = f.gnss.position_ned - constant_truth(k).state.r_ned - c.gnss.position.bias;
+      fixes_in_outage += t >= 2.0 && t < 3.0;
+      jumps += std::abs(e.x() - 50.0) < 1e-9;
+      offset += t >= 6.0 && std::abs(e.y() - 20.0) < 1e-9;
+      EXPECT_LT(std::abs(e.y()), t >= 6.0 ? 20.0 + 1e-9 : 1e-9);
+    }
+    if (f.imu.valid && k > 0) {
+      const bool same = f.imu.angular_rate_body == previous.angular_rate_body &&
+                        f.imu.specific_force_body == previous.specific_force_body;
+      EXPECT_EQ(same, t >= 8.0 && t < 8.5) << t;
+      frozen += same;
+      previous = f.imu;
+    } else if (f.imu.valid) {
+      previous = f.imu;
+    }
+  }
+  EXPECT_EQ(fixes_in_outage, 0);
+  EXPECT_EQ(jumps, 1);
+  EXPECT_EQ(offset, 20);  // 6.0 .. 9.8 s at 5 Hz
+  EXPECT_EQ(frozen, 25);
+  const SensorErrors errors = sensors.errors();
+  EXPECT_EQ(errors.angular_rate, c.imu.angular_rate.bias);
+  EXPECT_EQ(errors.gnss_position, c.gnss.position.bias);
+  EXPECT_EQ(errors.heading, c.heading.heading.bias);
+  EXPECT_EQ(errors.baro_altitude, c.air_data.altitude.bias);
+}
+
 TEST(Sensors, RateMustDivideTheControlRate) {
   EXPECT_EQ(period_steps(50.0, 0.02), 1);
   EXPECT_EQ(period_steps(5.0, 0.02), 10);

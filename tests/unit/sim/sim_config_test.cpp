@@ -33,6 +33,28 @@ TEST(SimConfig, ShippedDefaultFileEqualsTheBuiltInDefaults) {
   EXPECT_EQ(file.sensors.air_data.altitude.bias, builtin.sensors.air_data.altitude.bias);
   EXPECT_EQ(file.turbulence.enabled, builtin.turbulence.enabled);
   EXPECT_EQ(file.turbulence.wind_speed_6m, builtin.turbulence.wind_speed_6m);
+  EXPECT_EQ(file.sensors.faults.gnss_outage_duration, 0.0);
+  EXPECT_TRUE(file.sensors.faults.gnss_jump.isZero());
+  EXPECT_TRUE(file.sensors.faults.gnss_offset.isZero());
+  EXPECT_EQ(file.sensors.faults.imu_freeze_duration, 0.0);
+}
+
+TEST(SimConfig, ReadsFaults) {
+  const SimConfig c = parse_sim_config(
+      "faults: {gnss_outage: {start: 50, duration: 10}, gnss_jump: {time: 30, offset: [50, 0, 0]},"
+      " gnss_offset: {time: 40, offset: [0, 20, 0]}, imu_freeze: {start: 70, duration: 1}}\n",
+      "t");
+  EXPECT_EQ(c.sensors.faults.gnss_outage_start, 50.0);
+  EXPECT_EQ(c.sensors.faults.gnss_outage_duration, 10.0);
+  EXPECT_EQ(c.sensors.faults.gnss_jump, Vec3(50, 0, 0));
+  EXPECT_EQ(c.sensors.faults.gnss_offset_time, 40.0);
+  EXPECT_EQ(c.sensors.faults.imu_freeze_duration, 1.0);
+  EXPECT_NE(error_of("faults: {gnss_outage: {duration: -1}}").find("faults.gnss_outage.duration"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {gnss_jump: {offset: [1, 2]}}").find("faults.gnss_jump.offset"),
+            std::string::npos);
+  EXPECT_NE(error_of("faults: {imu_stuck: {start: 1}}").find("faults.imu_stuck: unknown key"),
+            std::string::npos);
 }
 
 TEST(SimConfig, ReadsValues) {

@@ -1,6 +1,6 @@
-// Test support of the estimator tests: the Lynx, and a flight of the simulator (libcore, in
-// process) over the manoeuvring scenario flown by the test pilot, whose sensor samples are
-// recorded once so that several estimators can be fed the same stream.
+// Test support of the estimator tests and benchmarks: the Lynx (HELIX_VEHICLE_DATA_DIR), and a
+// flight of the simulator (libcore, in process) over a scenario flown by the test pilot, whose
+// sensor samples are recorded once so that several estimators can be fed the same stream.
 #pragma once
 
 #include <memory>
@@ -25,6 +25,7 @@ inline const vehicle::VehicleParams& lynx() {
 // One step of a recorded flight: the truth and the samples released at that step.
 struct Step {
   sim::Truth truth;
+  sim::SensorFrame frame;  // as the simulator released them
   sim::SensorErrors errors;
   bool imu = false, gnss = false, heading = false, air_data = false;
   ImuSample imu_sample;
@@ -51,6 +52,7 @@ inline Recording record_flight(const sim::SimConfig& sim_config, const Estimator
     Step s;
     s.truth = out.truth;
     s.errors = simulator->sensor_errors();
+    s.frame = out.sensors;
     const sim::SensorFrame& f = out.sensors;
     if ((s.imu = f.imu.valid)) s.imu_sample = feed.imu(f.imu);
     if ((s.heading = f.heading.valid)) s.heading_sample = feed.heading(f.heading);

@@ -1,0 +1,96 @@
+// Sensor-sample-to-estimate latency of helix-estimator over DDS on loopback: this process
+// publishes the sensor samples of a simulated flight (helix-sim's conversions, real-time mode:
+// no SimClock) and times each IMU sample's write to the arrival of the StateEstimate stamped
+// with it, one sample in flight at a time. Prints p50, p99 and the maximum.
+// Run: helix_bench_estimator_service [samples] (default 3000).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "estimator_flight.hpp"
+#include "helix_dds/cli_options.hpp"
+#include "helix_dds/endpoints.hpp"
+#include "process.hpp"
+#include "sim_convert.hpp"
+#include "vehiclePubSubTypes.h"
+
+using helix::test::isolated_dds_env;
+using helix::test::Process;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+namespace hc = helix::convert;
+namespace hd = helix::dds;
+
+int main(int argc, char** argv) {
+  const std::size_t samples = argc > 1 ? std::stoul(argv[1]) : 3000;
+  const int domain = 161;
+  const auto env = isolated_dds_env(domain);
+  for (const auto& [key, value] : env) {
+    if (value.empty()) {
+      unsetenv(key.c_str());
+    } else {
+      setenv(key.c_str(), value.c_str(), 1);
+    }
+  }
+  const helix::estimator::test::Recording flight = helix::estimator::test::record_flight(
+      helix::sim::SimConfig{}, helix::estimator::EstimatorConfig{},
+      helix::evaluation::manoeuvring_scenario(), samples * 0.02 + 1.0);
+  Process estimator({HELIX_ESTIMATOR_PATH}, env);
+  hd::DdsCliOptions dds;
+  dds.domain = domain;
+  hd::Participant participant(hd::participant_options(dds, "estimator-bench"));
+  hd::Writer<helix::ImuSamplePubSubType> imu(participant, helix::TOPIC_IMU);
+  hd::Writer<helix::GnssSamplePubSubType> gnss(participant, helix::TOPIC_GNSS);
+  hd::Writer<helix::HeadingSamplePubSubType> heading(participant, helix::TOPIC_HEADING);
+  hd::Writer<helix::AirDataSamplePubSubType> air_data(participant, helix::TOPIC_AIR_DATA);
+  hd::Reader<helix::StateEstimatePubSubType> estimates(participant, helix::TOPIC_STATE_ESTIMATE);
+  if (!imu.wait_for_matched(1, 30s) || !estimates.wait_for_matched(1, 30s) ||
+      !gnss.wait_for_matched(1, 30s)) {
+    std::printf("helix_bench_estimator_service: helix-estimator did not match\n%s",
+                estimator.output().c_str());
+    return 1;
+  }
+  std::this_thread::sleep_for(300ms);
+  const std::string id = "lynx-1";
+  const auto& sensors = helix::sim::SimConfig{}.sensors;
+  std::uint64_t seq[4] = {0, 0, 0, 0};
+  std::vector<double> latency;
+  helix::StateEstimate e;
+  for (const auto& step : flight.steps) {
+    if (latency.size() >= samples) break;
+    const auto& f = step.frame;
+    if (f.heading.valid) heading.write(hc::to_idl(f.heading, id, seq[2]++, sensors.heading));
+    if (f.air_data.valid) air_data.write(hc::to_idl(f.air_data, id, seq[3]++, 0.0));
+    if (f.gnss.valid) gnss.write(hc::to_idl(f.gnss, id, seq[1]++, sensors.gnss, {}));
+    if (!f.imu.valid) continue;
+    const helix::Time stamp = hc::to_idl_time(f.imu.time);
+    const auto start = Clock::now();
+    imu.write(hc::to_idl(f.imu, id, seq[0]++));
+    bool answered = false;
+    while (!answered && Clock::now() - start < 2s) {
+      if (estimates.take(e, 100ms) && e.stamp().sec() == stamp.sec() &&
+          e.stamp().nanosec() == stamp.nanosec()) {
+        answered = true;
+      }
+    }
+    if (!answered) {
+      std::printf("no estimate for the IMU sample at %.2f s\n", f.imu.time);
+      return 1;
+    }
+    latency.push_back(std::chrono::duration<double>(Clock::now() - start).count() * 1e6);
+  }
+  std::vector<double> sorted = latency;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = [&sorted](double q) {
+    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
+  };
+  std::printf(
+      "IMU sample -> StateEstimate over DDS (loopback, %zu samples, last status %d): p50 "
+      "%.0f us, p99 %.0f us, max %.0f us\n",
+      sorted.size(), static_cast<int>(e.status()), at(0.5), at(0.99), sorted.back());
+  estimator.terminate();
+  return estimator.wait(10s) == 0 ? 0 : 1;
+}
