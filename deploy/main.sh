@@ -5,7 +5,8 @@
 #   2. the Lynx flight-dynamics model: a trim sweep and the hover modes;
 #   3. the paper's motion library (section IV-A), built with Ceres and verified with
 #      CVODE (about 6 min on 2 cores the first time; reused while its inputs are unchanged);
-#   4. the reference mission of section IV-C planned in the three modes, and a plot.
+#   4. the reference mission of section IV-C planned in the three modes, and a plot;
+#   5. the state estimator's consistency over 50 Monte-Carlo flights of the simulator, a plot.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -63,3 +64,7 @@ for mode in compatibilized instant cosine; do
 done
 "$HELIX" plan --kinematic-library --mission "$MISSION" --mode compatibilized
 python3 "$ROOT/deploy/plot_plan.py" "$OUT/reference-plan-kinematic.png" "$MISSION" "${KPLANS[@]}"
+
+echo "== 5. The state estimator: NEES / NIS against their chi-square bounds over 50 flights"
+"$HELIX" estimator evaluate --runs 50 --seed 1 --plot "$OUT/estimator-errors.png"
+echo "plot: $OUT/estimator-errors.png"

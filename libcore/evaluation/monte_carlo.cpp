@@ -83,6 +83,7 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
   const double outage_end = faults.gnss_outage_start + faults.gnss_outage_duration;
   est::Estimate previous = estimator.estimate();
   est::Covariance previous_p = estimator.covariance();
+  est::NominalState previous_truth = truth_state(out->truth, simulator->sensor_errors());
   double rms_h = 0.0, rms_att = 0.0;
   int n_rms = 0;
   bool observed = false;
@@ -114,7 +115,7 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
       const est::MeasurementCounters& c = estimator.counters(est::Measurement::kGnssPosition);
       if (!d.outage_seen && t > outage_end && c.last.stamp >= outage_end && c.last.accepted) {
         d.outage_seen = true;
-        const est::StateVector before = est::difference(truth, previous.state);
+        const est::StateVector before = est::difference(previous_truth, previous.state);
         d.outage_error_h = std::hypot(before(0), before(1));
         d.outage_sigma_h = std::sqrt(0.5 * (previous_p(0, 0) + previous_p(1, 1)));
         const est::Vec3 predicted = previous.state.r_ned + previous.state.v_ned * dt;
@@ -126,6 +127,7 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
     }
     previous = e;
     previous_p = p;
+    previous_truth = truth;
     if (!estimator.initialised() || k % static_cast<std::uint64_t>(o.record_every) != 0) continue;
     const est::StateVector error = est::difference(truth, e.state);
     std::array<double, kSeries> nees{};

@@ -95,6 +95,16 @@ void print_table(const ev::EvaluationResult& r, const EvaluateOptions& o, double
               << " sigma, DEGRADED during the outage: " << (f.degraded_during ? "yes" : "no")
               << "\n";
   }
+  std::cout << "\nPer run (time averages)   NEES full  NEES core  horizontal RMS  attitude RMS  "
+               "gated  resets  final status\n";
+  for (const auto& run : r.per_run) {
+    std::cout << "  seed " << std::left << std::setw(6) << run.seed << std::right << std::setw(16)
+              << fixed(run.nees_full, 2) << std::setw(11) << fixed(run.nees_core, 2)
+              << std::setw(13) << fixed(run.horizontal_rms, 3) << " m" << std::setw(10)
+              << fixed(run.attitude_rms_deg, 3) << " deg" << std::setw(7) << run.gated
+              << std::setw(8) << run.resets << "  " << est::to_string(run.final_status)
+              << (run.ok ? "" : "  (stopped: " + run.error + ")") << "\n";
+  }
   std::cout << "\nverdict: " << (r.consistent() ? "consistent" : "NOT consistent")
             << " (full and core NEES and every NIS inside their bounds)\n";
 }
