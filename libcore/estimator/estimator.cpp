@@ -285,7 +285,7 @@ void Estimator::predict(const Slot& from, Slot& to, NominalState& x, Covariance&
   const ImuInterval u = interval(from.omega_raw, from.f_raw, to.omega_raw, to.f_raw, dt, x);
   const double tau = config_.wind.correlation_time;
   const double decay = tau > 0.0 ? std::exp(-dt / tau) : 1.0;
-  const Mat3 alpha = x.alpha();
+  const Mat3 alpha = x.alpha();  // at the start of the interval, for Q
   propagate_covariance(p, predict_nominal(x, u, gravity_ned_, decay));
   // Process noise: white IMU noise as densities (sd^2 / rate), the quadrature error of the
   // point-sampled specific force (half the change between the samples: the force jumps with ZOH
@@ -309,7 +309,9 @@ void Estimator::predict(const Slot& from, Slot& to, NominalState& x, Covariance&
   p(kWind + 1, kWind + 1) += wind_q;
   p(kBaroBias, kBaroBias) += sq(config_.air_data.baro_bias_walk) * dt;
   p(kHeadingBias, kHeadingBias) += sq(config_.heading.bias_walk) * dt;
-  p = 0.5 * (p + p.transpose()).eval();
+  for (int i = 0; i < kStates; ++i) {  // the row and column passes round differently
+    for (int j = i + 1; j < kStates; ++j) p(i, j) = p(j, i) = 0.5 * (p(i, j) + p(j, i));
+  }
 }
 
 // ---------------------------------------------------------------- fusion

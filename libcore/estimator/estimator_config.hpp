@@ -96,9 +96,9 @@ struct EstimatorConfig {
   // Samples of another contract version are rejected: helix-estimator sets the contract's
   // SCHEMA_VERSION (idl/common.idl) here; not a file key.
   std::uint32_t schema_version = 2;
-  double gravity = 9.80665;           // m/s^2, flat non-rotating Earth (the contract's frame)
-  double delay_max = 0.2;             // s, fusion horizon (PX4 EKF2_DELAY_MAX)
-  bool delayed_fusion = true;         // false: fuse on arrival, ignoring the stamp (comparison)
+  double gravity = 9.80665;    // m/s^2, flat non-rotating Earth (the contract's frame)
+  double delay_max = 0.2;      // s, fusion horizon (PX4 EKF2_DELAY_MAX)
+  bool delayed_fusion = true;  // false: fuse on arrival, ignoring the stamp (comparison)
   ImuModel imu;
   GnssModel gnss;
   HeadingModel heading;

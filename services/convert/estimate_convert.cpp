@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common_convert.hpp"
 #include "sim_convert.hpp"
 
 namespace helix::convert {
@@ -22,16 +23,6 @@ est::SampleHeader header_of(const Sample& s) {
   h.sim_step = s.sim_step();
   h.sequence_number = s.sequence_number();
   return h;
-}
-
-est::Vec3 vec(const helix::Vec3& v) { return est::Vec3(v.x(), v.y(), v.z()); }
-
-helix::Vec3 vec(const est::Vec3& v) {
-  helix::Vec3 out;
-  out.x(v.x());
-  out.y(v.y());
-  out.z(v.z());
-  return out;
 }
 
 est::GnssFix fix_of(helix::GnssFixType t) {
@@ -57,8 +48,8 @@ est::GnssFix fix_of(helix::GnssFixType t) {
 est::ImuSample from_idl(const helix::ImuSample& s) {
   est::ImuSample out;
   out.header = header_of(s);
-  out.specific_force_body = vec(s.specific_force_body());
-  out.omega_body = vec(s.omega_body());
+  out.specific_force_body = from_idl(s.specific_force_body());
+  out.omega_body = from_idl(s.omega_body());
   return out;
 }
 
@@ -66,10 +57,10 @@ est::GnssSample from_idl(const helix::GnssSample& s) {
   est::GnssSample out;
   out.header = header_of(s);
   out.fix = fix_of(s.fix_type());
-  out.r_ned = vec(s.r_ned());
-  out.v_ned = vec(s.v_ned());
-  out.r_ned_sigma = vec(s.r_ned_sigma());
-  out.v_ned_sigma = vec(s.v_ned_sigma());
+  out.r_ned = from_idl(s.r_ned());
+  out.v_ned = from_idl(s.v_ned());
+  out.r_ned_sigma = from_idl(s.r_ned_sigma());
+  out.v_ned_sigma = from_idl(s.v_ned_sigma());
   return out;
 }
 
@@ -114,15 +105,11 @@ void to_idl(const est::Estimator& e, const std::string& vehicle_id, std::uint64_
   out.sim_step(sim_step);
   out.sequence_number(sequence);
   out.status(to_idl(e.status().status));
-  out.r_ned(vec(x.state.r_ned));
-  out.v_ned(vec(x.state.v_ned));
-  out.v_body(vec(x.v_body));
-  out.omega_body(vec(x.omega_body));
-  helix::Euler321 euler;
-  euler.phi(x.attitude_euler.phi);
-  euler.theta(x.attitude_euler.theta);
-  euler.psi(x.attitude_euler.psi);
-  out.attitude(euler);
+  out.r_ned(to_idl(x.state.r_ned));
+  out.v_ned(to_idl(x.state.v_ned));
+  out.v_body(to_idl(x.v_body));
+  out.omega_body(to_idl(x.omega_body));
+  out.attitude(to_idl(x.attitude_euler));
   est::Quaternion q = x.state.attitude;
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the contract's w >= 0
   helix::Quaternion quaternion;
@@ -131,14 +118,14 @@ void to_idl(const est::Estimator& e, const std::string& vehicle_id, std::uint64_
   quaternion.y(q.y());
   quaternion.z(q.z());
   out.attitude_quaternion(quaternion);
-  out.specific_force_body(vec(x.specific_force_body));
+  out.specific_force_body(to_idl(x.specific_force_body));
   out.load_factor(x.load_factor);
-  out.gyro_bias_body(vec(x.state.gyro_bias_body));
-  out.accel_bias_body(vec(x.state.accel_bias_body));
-  out.wind_ned(vec(est::Vec3(x.state.wind_ne.x(), x.state.wind_ne.y(), 0.0)));
+  out.gyro_bias_body(to_idl(x.state.gyro_bias_body));
+  out.accel_bias_body(to_idl(x.state.accel_bias_body));
+  out.wind_ned(to_idl(est::Vec3(x.state.wind_ne.x(), x.state.wind_ne.y(), 0.0)));
   out.baro_altitude_bias(x.state.baro_bias);
   out.heading_bias(x.state.heading_bias);
-  out.gnss_position_bias_ned(vec(x.state.gnss_bias_ned));
+  out.gnss_position_bias_ned(to_idl(x.state.gnss_bias_ned));
   constexpr int n = est::kStates;
   out.n(n);
   out.covariance_labels().resize(n);

@@ -181,15 +181,8 @@ class EstimatorService {
                     options_.silence_timeout);
       reason = text;
     }
-    if (state != health_state_ ||
-        (reason != health_reason_ && seconds_since(health_sent_) >= 1.0)) {
-      health_.set_state(state, reason);
-      if (state != health_state_) {
-        std::cout << "health " << static_cast<int>(state) << ": " << reason << std::endl;
-      }
-      health_state_ = state;
-      health_reason_ = reason;
-      health_sent_ = Clock::now();
+    if (health_.update(state, reason)) {
+      std::cout << "health " << static_cast<int>(state) << ": " << reason << std::endl;
     }
   }
 
@@ -204,13 +197,11 @@ class EstimatorService {
   hd::Reader<helix::SimClockPubSubType> clock_reader_;
   hd::Writer<helix::StateEstimatePubSubType> estimate_writer_;
   helix::StateEstimate estimate_;
-  Clock::time_point started_{}, last_imu_{}, clock_arrived_{}, last_note_{}, health_sent_{};
+  Clock::time_point started_{}, last_imu_{}, clock_arrived_{}, last_note_{};
   bool any_imu_ = false, have_clock_ = false, lock_step_ = false, clock_pending_ = false;
   std::uint64_t imu_step_ = 0, clock_step_ = 0, answered_step_ = 0, published_ = 0, rejected_ = 0;
   double clock_time_ = 0.0;
   std::string run_id_;
-  helix::HealthState health_state_ = helix::HEALTH_STATE_STARTING;
-  std::string health_reason_ = "waiting for sensor samples";
 };
 
 }  // namespace

@@ -200,16 +200,8 @@ class SimService {
       state = helix::HEALTH_STATE_DEGRADED;
       reason = "command " + helix::sim::describe(out.commands);
     }
-    const auto now = Clock::now();
-    if (state != health_state_ ||
-        (reason != health_reason_ && now - health_sent_ >= std::chrono::seconds(1))) {
-      health_.set_state(state, reason);
-      if (state != health_state_ && !reason.empty()) {
-        std::cerr << "helix-sim: " << reason << std::endl;
-      }
-      health_state_ = state;
-      health_reason_ = reason;
-      health_sent_ = now;
+    if (health_.update(state, reason) && !reason.empty()) {
+      std::cerr << "helix-sim: " << reason << std::endl;
     }
   }
 
@@ -245,9 +237,6 @@ class SimService {
   std::optional<helix::sim_service::FlightLogWriter> recorder_;
   helix::GeodeticPoint origin_;
   std::uint64_t imu_seq_ = 0, gnss_seq_ = 0, heading_seq_ = 0, air_data_seq_ = 0;
-  helix::HealthState health_state_ = helix::HEALTH_STATE_STARTING;
-  std::string health_reason_;
-  Clock::time_point health_sent_{};
   bool stopping_ = false;
 };
 

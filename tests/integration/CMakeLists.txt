@@ -54,7 +54,8 @@ set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
 
 # helix-estimator in the lock-step loop with helix-sim (domain 160).
 add_executable(helix_estimator_probe estimator_probe.cpp)
-target_link_libraries(helix_estimator_probe PRIVATE helix_dds helix_evaluation helix_warnings)
+target_link_libraries(helix_estimator_probe PRIVATE helix_dds helix_convert helix_evaluation
+  helix_warnings)
 target_compile_definitions(helix_estimator_probe PRIVATE
   HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data")
 

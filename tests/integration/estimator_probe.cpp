@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "common_convert.hpp"
 #include "controlPubSubTypes.h"
 #include "evaluation/test_pilot.hpp"
 #include "healthPubSubTypes.h"
@@ -23,6 +24,7 @@
 namespace {
 
 namespace hd = helix::dds;
+namespace hc = helix::convert;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
@@ -42,12 +44,13 @@ double since(Clock::time_point t) {
 helix::sim::Truth truth_of(const helix::VehicleState& s) {
   helix::sim::Truth t;
   t.time = seconds(s.stamp());
-  t.state.v_body = {s.v_body().x(), s.v_body().y(), s.v_body().z()};
-  t.state.omega_body = {s.omega_body().x(), s.omega_body().y(), s.omega_body().z()};
-  t.state.phi = s.attitude().phi();
-  t.state.theta = s.attitude().theta();
-  t.state.psi = s.attitude().psi();
-  t.state.r_ned = {s.r_ned().x(), s.r_ned().y(), s.r_ned().z()};
+  t.state.v_body = hc::from_idl(s.v_body());
+  t.state.omega_body = hc::from_idl(s.omega_body());
+  const auto attitude = hc::from_idl(s.attitude());
+  t.state.phi = attitude.phi;
+  t.state.theta = attitude.theta;
+  t.state.psi = attitude.psi;
+  t.state.r_ned = hc::from_idl(s.r_ned());
   return t;
 }
 
@@ -131,12 +134,7 @@ int run(const Options& o) {
       c.sim_step(next);
       c.estimate_stamp(estimate[next].stamp());
       c.control_mode(helix::CONTROL_MODE_TRACKING);
-      helix::Controls controls;
-      controls.a1(u.a1);
-      controls.b1(u.b1);
-      controls.theta0_mr(u.theta0_mr);
-      controls.theta0_tr(u.theta0_tr);
-      c.controls(controls);
+      c.controls(hc::to_idl(u));
       commands.write(c);
       ++next;
       last_progress = Clock::now();

@@ -58,6 +58,21 @@ void HealthReporter::set_state(helix::HealthState state, std::string last_error)
   beat_locked();
 }
 
+bool HealthReporter::update(helix::HealthState state, const std::string& last_error,
+                            std::chrono::milliseconds reason_interval) {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  const bool changed = state != health_.state();
+  if (!changed && (last_error == health_.last_error() || now - reason_sent_ < reason_interval)) {
+    return false;
+  }
+  health_.state(state);
+  health_.last_error(last_error);
+  reason_sent_ = now;
+  beat_locked();
+  return changed;
+}
+
 void HealthReporter::beat_locked() {
   health_.wall_stamp(helix::dds::wall_clock_now());
   health_.uptime(

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "estimator_flight.hpp"
 #include "evaluation/chi_square.hpp"
 #include "evaluation/monte_carlo.hpp"
-#include "estimator_flight.hpp"
 
 namespace helix::evaluation {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "evaluation/monte_carlo.hpp"
 #include "estimator_flight.hpp"
+#include "evaluation/monte_carlo.hpp"
 #include "sim/sim_config.hpp"
 
 namespace helix::estimator {

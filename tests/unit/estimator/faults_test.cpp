@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "evaluation/monte_carlo.hpp"
 #include "estimator_flight.hpp"
+#include "evaluation/monte_carlo.hpp"
 
 namespace helix::estimator {
 namespace {

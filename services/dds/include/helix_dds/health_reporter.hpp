@@ -26,6 +26,12 @@ class HealthReporter {
   // Sets the state reported from the next beat on (and sends one beat now).
   void set_state(helix::HealthState state, std::string last_error = {});
 
+  // For a service that evaluates its health continuously: sends at once when the state changes,
+  // a changed reason alone at most once per `reason_interval` (reasons that carry a running
+  // figure would flood the topic). True when the state changed.
+  bool update(helix::HealthState state, const std::string& last_error,
+              std::chrono::milliseconds reason_interval = std::chrono::milliseconds(1000));
+
  private:
   void run();
   void beat_locked();
@@ -34,6 +40,7 @@ class HealthReporter {
   helix::Health health_;
   std::chrono::milliseconds period_;
   std::chrono::steady_clock::time_point started_;
+  std::chrono::steady_clock::time_point reason_sent_{};
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
