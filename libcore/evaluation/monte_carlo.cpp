@@ -89,9 +89,8 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
   bool observed = false;
   for (std::uint64_t k = 0; k < steps; ++k) {
     out = &simulator->step(pilot.command(out->time, out->truth));
-    if (!out->ok) {
-      d.figure.ok = false;
-      d.figure.error = out->error;
+    if (!out->ok()) {
+      d.figure.reason = out->reason;
       break;
     }
     feed.feed(out->sensors, estimator);
@@ -207,7 +206,7 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
   r.duration = o.scenario.duration();
   r.delayed_fusion = o.estimator.delayed_fusion;
   for (const RunData& d : runs) {
-    r.runs_ok += d.figure.ok;
+    r.runs_ok += d.figure.ok();
     r.per_run.push_back(d.figure);
   }
   // NEES: ensemble average at each sample time over the runs that reached it.

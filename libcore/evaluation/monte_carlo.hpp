@@ -74,8 +74,7 @@ struct OutageFigure {
 
 struct RunFigure {
   std::uint64_t seed = 0;
-  bool ok = true;
-  std::string error;              // why the run stopped early
+  std::string reason;             // why the run stopped early; empty when it completed
   double nees_full = 0.0;         // time average
   double nees_core = 0.0;         // 15 states
   double horizontal_rms = 0.0;    // m
@@ -83,6 +82,7 @@ struct RunFigure {
   std::uint64_t gated = 0;        // measurements rejected by a gate
   std::uint64_t resets = 0;
   estimator::Status final_status = estimator::Status::kInitialising;
+  bool ok() const { return reason.empty(); }
 };
 
 // One time sample of the traced run: error and 1-sigma of every state (attitude as Euler angles).

@@ -73,9 +73,7 @@ estimator::NominalState truth_state(const sim::Truth& truth, const sim::SensorEr
   estimator::NominalState x;
   x.r_ned = truth.state.r_ned;
   x.v_ned = truth.velocity_ned;
-  x.attitude = estimator::Quaternion(kinematics::dcm_from_euler321(kinematics::Euler321<double>{
-                                         truth.state.psi, truth.state.theta, truth.state.phi}))
-                   .normalized();
+  x.attitude = estimator::Quaternion(truth.state.alpha()).normalized();
   x.gyro_bias_body = errors.angular_rate;
   x.accel_bias_body = errors.specific_force;
   x.wind_ne = estimator::Vec2(truth.wind_ned.x(), truth.wind_ned.y());

@@ -53,9 +53,9 @@ TestPilot::TestPilot(const vehicle::VehicleParams& params, const Scenario& scena
     const vehicle::FlightCondition fc{leg.speed, leg.climb_rate, leg.turn_rate, scenario.altitude,
                                       0.0};
     vehicle::TrimResult trim = vehicle::trim(params, fc, env, warm);
-    if (!trim.converged) {
+    if (!trim.ok()) {
       throw std::runtime_error("test pilot: the trim of leg " + std::to_string(i) +
-                               " does not converge: " + trim.message);
+                               " does not converge: " + trim.reason);
     }
     trims_.push_back(trim);
     warm = &trims_.back();

@@ -103,7 +103,7 @@ void print_table(const ev::EvaluationResult& r, const EvaluateOptions& o, double
               << std::setw(13) << fixed(run.horizontal_rms, 3) << " m" << std::setw(10)
               << fixed(run.attitude_rms_deg, 3) << " deg" << std::setw(7) << run.gated
               << std::setw(8) << run.resets << "  " << est::to_string(run.final_status)
-              << (run.ok ? "" : "  (stopped: " + run.error + ")") << "\n";
+              << (run.ok() ? "" : "  (stopped: " + run.reason + ")") << "\n";
   }
   std::cout << "\nverdict: " << (r.consistent() ? "consistent" : "NOT consistent")
             << " (full and core NEES and every NIS inside their bounds)\n";
@@ -159,8 +159,8 @@ nlohmann::ordered_json result_json(const ev::EvaluationResult& r, const Evaluate
   }
   for (const auto& run : r.per_run) {
     j["per_run"].push_back({{"seed", run.seed},
-                            {"ok", run.ok},
-                            {"error", run.error},
+                            {"ok", run.ok()},
+                            {"reason", run.reason},
                             {"nees_full", run.nees_full},
                             {"nees_core", run.nees_core},
                             {"horizontal_rms", run.horizontal_rms},

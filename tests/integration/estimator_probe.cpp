@@ -46,10 +46,7 @@ helix::sim::Truth truth_of(const helix::VehicleState& s) {
   t.time = seconds(s.stamp());
   t.state.v_body = hc::from_idl(s.v_body());
   t.state.omega_body = hc::from_idl(s.omega_body());
-  const auto attitude = hc::from_idl(s.attitude());
-  t.state.phi = attitude.phi;
-  t.state.theta = attitude.theta;
-  t.state.psi = attitude.psi;
+  t.state.attitude = hc::from_idl(s.attitude());
   t.state.r_ned = hc::from_idl(s.r_ned());
   return t;
 }

@@ -67,7 +67,7 @@ inline Recording record_flight(const sim::SimConfig& sim_config, const Estimator
   const auto n = static_cast<std::size_t>(std::llround(t_end / r.step_period));
   for (std::size_t k = 0; k < n; ++k) {
     out = &simulator->step(pilot.command(out->time, out->truth));
-    if (!out->ok) break;
+    if (!out->ok()) break;
     keep(*out);
   }
   return r;

@@ -131,7 +131,7 @@ TEST(TestPilot, FliesTheManoeuvringScenario) {
     t_leg_end += leg.duration;
     while (out->time < t_leg_end - 1e-9) {
       out = &sim->step(pilot.command(out->time, out->truth));
-      ASSERT_TRUE(out->ok) << out->error;
+      ASSERT_TRUE(out->ok()) << out->reason;
     }
     // At the end of each leg: its speed and climb rate held (turbulence: within 1.5 m/s).
     EXPECT_NEAR(out->truth.velocity_ned.norm(), leg.speed, 1.5) << "leg ending at " << t_leg_end;

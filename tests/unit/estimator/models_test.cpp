@@ -264,12 +264,11 @@ TEST(EulerCovariance, IsTheRotationVectorCovarianceMappedToEulerAngles) {
 TEST(Alignment, RecoversTheAttitudeOfATurnTrim) {
   const vehicle::TrimResult trim =
       vehicle::trim(test::lynx(), vehicle::FlightCondition{20.0, 1.0, 0.15, 100.0, 0.0});
-  ASSERT_TRUE(trim.converged);
+  ASSERT_TRUE(trim.ok());
   const vehicle::State<double>& s = trim.state;
-  const Mat3 alpha =
-      kinematics::dcm_from_euler321(kinematics::Euler321<double>{s.psi, s.theta, s.phi});
+  const Mat3 alpha = s.alpha();
   const Vec3 f = trim.outputs.force_aero_body / test::lynx().mass;
-  const Alignment a = align_in_trim(s.omega_body, f, alpha * s.v_body, s.psi, 0.0,
+  const Alignment a = align_in_trim(s.omega_body, f, alpha * s.v_body, s.attitude.psi, 0.0,
                                     Vec3(0, 0, vehicle::kStandardGravity));
   ASSERT_TRUE(a.ok()) << a.reason.data();
   const double angle =
@@ -277,7 +276,7 @@ TEST(Alignment, RecoversTheAttitudeOfATurnTrim) {
   std::printf(
       "[ measured ] alignment in a climbing turn trim (bank %.1f deg): %.2e rad in %d "
       "iterations\n",
-      s.phi * 180 / M_PI, angle, a.iterations);
+      s.attitude.phi * 180 / M_PI, angle, a.iterations);
   EXPECT_LT(angle, 1e-9);
 }
 
