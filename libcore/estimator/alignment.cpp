@@ -52,7 +52,9 @@ Alignment align_in_trim(const Vec3& omega_body, const Vec3& specific_force_body,
                           std::abs(kinematics::wrap_angle(next.psi - e.psi));
     e = next;
     alpha = kinematics::dcm_from_euler321(e);
-    if (change < 1e-15) break;
+    if (change < 1e-15) {
+      break;
+    }
   }
   out.attitude = Quaternion(alpha).normalized();
   return out;

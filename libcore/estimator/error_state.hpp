@@ -99,10 +99,14 @@ inline Quaternion quaternion_from_rotation_vector(const Vec3& phi) {
 
 // The rotation vector of a unit quaternion (|angle| <= pi).
 inline Vec3 rotation_vector_from_quaternion(Quaternion q) {
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  if (q.w() < 0.0) {
+    q.coeffs() = -q.coeffs();
+  }
   const Vec3 v = q.vec();
   const double s = v.norm();
-  if (s < 1e-9) return 2.0 * v / q.w();  // atan2(s, w) / s = 1/w + O(s^2)
+  if (s < 1e-9) {
+    return 2.0 * v / q.w();  // atan2(s, w) / s = 1/w + O(s^2)
+  }
   return 2.0 * std::atan2(s, q.w()) / s * v;
 }
 

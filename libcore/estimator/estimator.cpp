@@ -34,7 +34,9 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 template <class T, std::size_t N>
 void remember(std::array<T, N>& ring, int& n, const T& value) {
   ring[static_cast<std::size_t>(n) % N] = value;
-  if (++n >= static_cast<int>(2 * N)) n -= static_cast<int>(N);
+  if (++n >= static_cast<int>(2 * N)) {
+    n -= static_cast<int>(N);
+  }
 }
 
 }  // namespace
@@ -119,7 +121,9 @@ const char* to_string(Rejection r) {
 
 std::uint64_t StreamCounters::rejected_total() const {
   std::uint64_t total = 0;
-  for (std::uint64_t r : rejected) total += r;
+  for (std::uint64_t r : rejected) {
+    total += r;
+  }
   return total;
 }
 
@@ -252,14 +256,16 @@ int Estimator::find_slot(double stamp) {
       best = i;
       best_gap = gap;
     }
-    if (slot(i).time < stamp - imu_period_) break;
+    if (slot(i).time < stamp - imu_period_) {
+      break;
+    }
   }
   return best;
 }
 
 void Estimator::push_slot(const ImuSample& s) {
-  const std::size_t capacity = slots_.size();
-  if (static_cast<std::size_t>(count_) == capacity) {
+  const std::size_t capacity = slots_.size();  // >= 2 (constructor)
+  if (capacity > 0 && static_cast<std::size_t>(count_) == capacity) {
     oldest_ = (oldest_ + 1) % static_cast<int>(capacity);
     --count_;
   }
@@ -310,7 +316,9 @@ void Estimator::predict(const Slot& from, Slot& to, NominalState& x, Covariance&
   p(kBaroBias, kBaroBias) += sq(config_.air_data.baro_bias_walk) * dt;
   p(kHeadingBias, kHeadingBias) += sq(config_.heading.bias_walk) * dt;
   for (int i = 0; i < kStates; ++i) {  // the row and column passes round differently
-    for (int j = i + 1; j < kStates; ++j) p(i, j) = p(j, i) = 0.5 * (p(i, j) + p(j, i));
+    for (int j = i + 1; j < kStates; ++j) {
+      p(i, j) = p(j, i) = 0.5 * (p(i, j) + p(j, i));
+    }
   }
 }
 
@@ -386,7 +394,9 @@ bool Estimator::fuse_group(Stored& m, const Slot& at, NominalState& x, Covarianc
     int n = 0;
     std::array<int, 3> axes{};
     for (int i = 0; i < m.size; ++i) {
-      if (m.axis[static_cast<std::size_t>(i)]) axes[static_cast<std::size_t>(n++)] = i;
+      if (m.axis[static_cast<std::size_t>(i)]) {
+        axes[static_cast<std::size_t>(n++)] = i;
+      }
     }
     Eigen::Matrix3d s = Eigen::Matrix3d::Identity();
     Eigen::Vector3d nu = Eigen::Vector3d::Zero();
@@ -431,7 +441,9 @@ bool Estimator::fuse_group(Stored& m, const Slot& at, NominalState& x, Covarianc
       return false;
     }
     rejecting_since_[static_cast<std::size_t>(k)] = -1.0;
-    if (m.kind == Measurement::kGnssVelocity) velocity_resets_in_a_row_ = 0;
+    if (m.kind == Measurement::kGnssVelocity) {
+      velocity_resets_in_a_row_ = 0;
+    }
     m.decision = Decision::kFused;
     ++measurements_[static_cast<std::size_t>(k)].fused;
     last_fused_[static_cast<std::size_t>(k)] =
@@ -440,7 +452,9 @@ bool Estimator::fuse_group(Stored& m, const Slot& at, NominalState& x, Covarianc
   // Sequential scalar updates (R diagonal: the same as the vector update), each linearised at
   // the state the previous one left, the error injected into the nominal state at once.
   for (int i = 0; i < m.size; ++i) {
-    if (!m.axis[static_cast<std::size_t>(i)]) continue;
+    if (!m.axis[static_cast<std::size_t>(i)]) {
+      continue;
+    }
     const Model now = model_of(m.kind, x, at.omega_raw - x.gyro_bias_body, config_);
     const Row h = now.h.row(i);
     const StateVector ph = p * h.transpose();
@@ -464,7 +478,9 @@ void Estimator::reset_to(const Stored& m, const Slot& at, NominalState& x, Covar
   const Vec3 value = position ? Vec3(m.z - alpha * config_.gnss.antenna_body)
                               : Vec3(m.z - alpha * omega.cross(config_.gnss.antenna_body));
   for (int i = 0; i < 3; ++i) {
-    if (!m.axis[static_cast<std::size_t>(i)]) continue;
+    if (!m.axis[static_cast<std::size_t>(i)]) {
+      continue;
+    }
     if (position) {
       x.r_ned[i] = value[i];
       x.gnss_bias_ned[i] = 0.0;
@@ -529,7 +545,9 @@ const UpdateResult& Estimator::measure(Stream stream, const Stored* group, int n
                     "%s stamp %.6f s ahead of the IMU and %d measurements already wait", name,
                     stamp, n_pending_);
     }
-    for (int i = 0; i < n; ++i) pending_[static_cast<std::size_t>(n_pending_++)] = group[i];
+    for (int i = 0; i < n; ++i) {
+      pending_[static_cast<std::size_t>(n_pending_++)] = group[i];
+    }
     return accept(stream, sim_step);
   }
   const int j = config_.delayed_fusion ? find_slot(stamp) : count_ - 1;
@@ -594,7 +612,9 @@ void Estimator::release_pending() {
 
 const UpdateResult& Estimator::update(const ImuSample& s) {
   ++streams_[index(Stream::kImu)].received;
-  if (!check_header(Stream::kImu, s.header)) return result_;
+  if (!check_header(Stream::kImu, s.header)) {
+    return result_;
+  }
   if (!finite(s.specific_force_body) || !finite(s.omega_body)) {
     return reject(Stream::kImu, Rejection::kNonFinite, "imu sample at %.6f s is not finite",
                   s.header.stamp);
@@ -638,7 +658,9 @@ const UpdateResult& Estimator::update(const ImuSample& s) {
     count_ = 0;  // the chain is broken: start over
   }
   push_slot(s);
-  if (initialised_) release_pending();
+  if (initialised_) {
+    release_pending();
+  }
   accept(Stream::kImu, s.header.sim_step);
   evaluate_status(s.header.stamp);
   refresh_estimate();
@@ -647,7 +669,9 @@ const UpdateResult& Estimator::update(const ImuSample& s) {
 
 const UpdateResult& Estimator::update(const GnssSample& s) {
   ++streams_[index(Stream::kGnss)].received;
-  if (!check_header(Stream::kGnss, s.header)) return result_;
+  if (!check_header(Stream::kGnss, s.header)) {
+    return result_;
+  }
   if (!finite(s.r_ned) || !finite(s.v_ned) || !finite(s.r_ned_sigma) || !finite(s.v_ned_sigma)) {
     return reject(Stream::kGnss, Rejection::kNonFinite, "gnss sample at %.6f s is not finite",
                   s.header.stamp);
@@ -675,7 +699,9 @@ const UpdateResult& Estimator::update(const GnssSample& s) {
       return reject(Stream::kGnss, Rejection::kNotInitialised,
                     "gnss 2-D fix at %.6f s: initialisation needs a 3-D fix", s.header.stamp);
     }
-    if (!initialise(s, s.header.sim_step)) return result_;
+    if (!initialise(s, s.header.sim_step)) {
+      return result_;
+    }
     accept(Stream::kGnss, s.header.sim_step);
     evaluate_status(latest_time_);
     refresh_estimate();
@@ -704,7 +730,9 @@ const UpdateResult& Estimator::update(const GnssSample& s) {
 
 const UpdateResult& Estimator::update(const HeadingSample& s) {
   ++streams_[index(Stream::kHeading)].received;
-  if (!check_header(Stream::kHeading, s.header)) return result_;
+  if (!check_header(Stream::kHeading, s.header)) {
+    return result_;
+  }
   if (!std::isfinite(s.heading) || !std::isfinite(s.heading_sigma)) {
     return reject(Stream::kHeading, Rejection::kNonFinite, "heading sample at %.6f s is not finite",
                   s.header.stamp);
@@ -746,7 +774,9 @@ const UpdateResult& Estimator::update(const HeadingSample& s) {
 
 const UpdateResult& Estimator::update(const AirDataSample& s) {
   ++streams_[index(Stream::kAirData)].received;
-  if (!check_header(Stream::kAirData, s.header)) return result_;
+  if (!check_header(Stream::kAirData, s.header)) {
+    return result_;
+  }
   if (!std::isfinite(s.baro_altitude) || (s.airspeed_valid && !std::isfinite(s.airspeed))) {
     return reject(Stream::kAirData, Rejection::kNonFinite,
                   "air data sample at %.6f s is not finite", s.header.stamp);
@@ -992,7 +1022,9 @@ void Estimator::refresh_estimate() {
   estimate_.status = status_.status;
   estimate_.sim_step = newest_sim_step_;
   estimate_.time = clocks_[index(Stream::kImu)].stamp;
-  if (!initialised_ || count_ == 0) return;
+  if (!initialised_ || count_ == 0) {
+    return;
+  }
   const Slot& s = newest();
   estimate_.state = x_;
   const Mat3 alpha = x_.alpha();

@@ -13,7 +13,9 @@ namespace helix::estimator {
 namespace {
 
 void check(const std::string& origin, bool ok, const std::string& field, const std::string& what) {
-  if (!ok) throw EstimatorConfigError(origin + ": " + field + ": " + what);
+  if (!ok) {
+    throw EstimatorConfigError(origin + ": " + field + ": " + what);
+  }
 }
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
@@ -95,10 +97,14 @@ std::string allowed_keys(const std::vector<Field>& table, const std::string& pre
   std::string list;
   for (const Field& f : table) {
     const std::string path = f.path;
-    if (path.compare(0, prefix.size(), prefix) != 0) continue;
+    if (path.compare(0, prefix.size(), prefix) != 0) {
+      continue;
+    }
     const std::string key =
         path.substr(prefix.size(), path.find('.', prefix.size()) - prefix.size());
-    if (list.find(key) == std::string::npos) list += (list.empty() ? "" : ", ") + key;
+    if (list.find(key) == std::string::npos) {
+      list += (list.empty() ? "" : ", ") + key;
+    }
   }
   return list;
 }
@@ -110,7 +116,9 @@ void read_leaf(const std::string& origin, const std::string& path, const YAML::N
       **d = node.as<double>();
     } else if (auto* v = std::get_if<Vec3*>(&target)) {
       check(origin, node.IsSequence() && node.size() == 3, path, "must be a list of 3 numbers");
-      for (int i = 0; i < 3; ++i) (**v)[i] = node[i].as<double>();
+      for (int i = 0; i < 3; ++i) {
+        (**v)[i] = node[i].as<double>();
+      }
     } else if (auto* n = std::get_if<int*>(&target)) {
       **n = node.as<int>();
     } else if (auto* b = std::get_if<bool*>(&target)) {
@@ -230,14 +238,18 @@ EstimatorConfig parse_estimator_config(const std::string& yaml_text, const std::
   } catch (const YAML::Exception& e) {
     throw EstimatorConfigError(origin + ": not valid YAML: " + e.what());
   }
-  if (root && !root.IsNull()) read_map(origin, root, "", fields(c));
+  if (root && !root.IsNull()) {
+    read_map(origin, root, "", fields(c));
+  }
   validate(c, origin);
   return c;
 }
 
 EstimatorConfig load_estimator_config(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw EstimatorConfigError(path + ": cannot open the estimator configuration");
+  if (!in) {
+    throw EstimatorConfigError(path + ": cannot open the estimator configuration");
+  }
   std::stringstream text;
   text << in.rdbuf();
   return parse_estimator_config(text.str(), path);

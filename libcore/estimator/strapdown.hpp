@@ -22,7 +22,9 @@ namespace detail {
 inline constexpr auto kCosRemainderSeries =
     kinematics::detail::alternating_inverse_factorials<8>(4);
 inline double cos_remainder_over_phi4(double phi_sq) {
-  if (phi_sq < 1.0) return kinematics::detail::polynomial(phi_sq, kCosRemainderSeries);
+  if (phi_sq < 1.0) {
+    return kinematics::detail::polynomial(phi_sq, kCosRemainderSeries);
+  }
   return (0.5 * phi_sq - 1.0 + std::cos(std::sqrt(phi_sq))) / (phi_sq * phi_sq);
 }
 }  // namespace detail

@@ -127,7 +127,9 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
     previous = e;
     previous_p = p;
     previous_truth = truth;
-    if (!estimator.initialised() || k % static_cast<std::uint64_t>(o.record_every) != 0) continue;
+    if (!estimator.initialised() || k % static_cast<std::uint64_t>(o.record_every) != 0) {
+      continue;
+    }
     const est::StateVector error = est::difference(truth, e.state);
     std::array<double, kSeries> nees{};
     nees[kFull] = nees_of(error, p, 0, est::kStates);
@@ -171,24 +173,38 @@ RunData fly(const vehicle::VehicleParams& params, const EvaluationOptions& o,
 }
 
 const char* series_name(int s) {
-  if (s == kFull) return "full";
-  if (s == kCore) return "core15";
+  if (s == kFull) {
+    return "full";
+  }
+  if (s == kCore) {
+    return "core15";
+  }
   return est::kBlocks[static_cast<std::size_t>(s - kFirstBlock)].name;
 }
 
 int series_dim(int s) {
-  if (s == kFull) return est::kStates;
-  if (s == kCore) return kCoreStates;
+  if (s == kFull) {
+    return est::kStates;
+  }
+  if (s == kCore) {
+    return kCoreStates;
+  }
   return est::kBlocks[static_cast<std::size_t>(s - kFirstBlock)].size;
 }
 
 }  // namespace
 
 bool EvaluationResult::consistent() const {
-  if (nees.size() < 2) return false;
-  if (!nees[0].consistent() || !nees[1].consistent()) return false;
+  if (nees.size() < 2) {
+    return false;
+  }
+  if (!nees[0].consistent() || !nees[1].consistent()) {
+    return false;
+  }
   for (const ConsistencySeries& s : nis) {
-    if (s.samples > 0 && !s.consistent()) return false;
+    if (s.samples > 0 && !s.consistent()) {
+      return false;
+    }
   }
   return true;
 }
@@ -199,7 +215,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
   const TestPilot pilot(params, o.scenario, 1.0 / o.sim.control_rate_hz, o.sim.environment);
   std::vector<RunData> runs;
   runs.reserve(static_cast<std::size_t>(o.runs));
-  for (int i = 0; i < o.runs; ++i) runs.push_back(fly(params, o, pilot, i));
+  for (int i = 0; i < o.runs; ++i) {
+    runs.push_back(fly(params, o, pilot, i));
+  }
 
   EvaluationResult r;
   r.runs = o.runs;
@@ -211,7 +229,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
   }
   // NEES: ensemble average at each sample time over the runs that reached it.
   std::size_t samples = 0;
-  for (const RunData& d : runs) samples = std::max(samples, d.t.size());
+  for (const RunData& d : runs) {
+    samples = std::max(samples, d.t.size());
+  }
   for (int s = 0; s < kSeries; ++s) {
     ConsistencySeries c;
     c.name = series_name(s);
@@ -290,7 +310,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
   ErrorFigure horizontal{"position horizontal", "m", 0.0, 0.0};
   std::size_t count = 0;
   std::array<ErrorFigure, 9> figures;
-  for (std::size_t a = 0; a < axes.size(); ++a) figures[a] = {axes[a].name, axes[a].unit, 0.0, 0.0};
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    figures[a] = {axes[a].name, axes[a].unit, 0.0, 0.0};
+  }
   for (const RunData& d : runs) {
     for (const est::StateVector& e : d.error) {
       for (std::size_t a = 0; a < axes.size(); ++a) {
@@ -305,7 +327,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
     }
   }
   if (count > 0) {
-    for (ErrorFigure& f : figures) f.rms = std::sqrt(f.rms / static_cast<double>(count));
+    for (ErrorFigure& f : figures) {
+      f.rms = std::sqrt(f.rms / static_cast<double>(count));
+    }
     horizontal.rms = std::sqrt(horizontal.rms / static_cast<double>(count));
   }
   r.errors.push_back(horizontal);
@@ -322,12 +346,16 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
        {"heading_bias", est::kHeadingBias},
        {"wind_ned.x", est::kWind}}};
   for (const auto& [name, index] : biases) {
-    if (index == est::kWind) continue;
+    if (index == est::kWind) {
+      continue;
+    }
     BiasFigure f;
     f.name = name;
     int n = 0, within = 0;
     for (const RunData& d : runs) {
-      if (d.t.empty()) continue;
+      if (d.t.empty()) {
+        continue;
+      }
       est::StateVector truth_vector = est::StateVector::Zero();
       truth_vector.segment<3>(est::kGyroBias) = d.final_truth.gyro_bias_body;
       truth_vector.segment<3>(est::kAccelBias) = d.final_truth.accel_bias_body;
@@ -360,7 +388,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
     int n = 0;
     for (const RunData& d : runs) {
       f.degraded_during = f.degraded_during && d.outage_degraded;
-      if (!d.outage_seen) continue;
+      if (!d.outage_seen) {
+        continue;
+      }
       f.horizontal_error_end_rms += d.outage_error_h * d.outage_error_h;
       f.horizontal_error_end_max = std::max(f.horizontal_error_end_max, d.outage_error_h);
       f.horizontal_sigma_end += d.outage_sigma_h;
@@ -374,7 +404,9 @@ EvaluationResult evaluate(const vehicle::VehicleParams& params, const Evaluation
     const ConsistencySeries& full = r.nees[kFull];
     int in_window = 0, inside = 0;
     for (std::size_t i = 0; i < full.t.size(); ++i) {
-      if (full.t[i] < f.start || full.t[i] >= f.end) continue;
+      if (full.t[i] < f.start || full.t[i] >= f.end) {
+        continue;
+      }
       f.nees_mean += full.average[i];
       inside += full.bounds.contains(full.average[i]);
       ++in_window;

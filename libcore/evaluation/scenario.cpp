@@ -4,7 +4,9 @@ namespace helix::evaluation {
 
 double Scenario::duration() const {
   double t = 0.0;
-  for (const Leg& leg : legs) t += leg.duration;
+  for (const Leg& leg : legs) {
+    t += leg.duration;
+  }
   return t;
 }
 

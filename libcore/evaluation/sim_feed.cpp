@@ -62,10 +62,18 @@ estimator::AirDataSample SimFeed::air_data(const sim::AirDataSample& s) {
 
 int SimFeed::feed(const sim::SensorFrame& frame, estimator::Estimator& estimator) {
   int refused = 0;
-  if (frame.imu.valid) refused += !estimator.update(imu(frame.imu)).ok();
-  if (frame.heading.valid) refused += !estimator.update(heading(frame.heading)).ok();
-  if (frame.air_data.valid) refused += !estimator.update(air_data(frame.air_data)).ok();
-  if (frame.gnss.valid) refused += !estimator.update(gnss(frame.gnss)).ok();
+  if (frame.imu.valid) {
+    refused += !estimator.update(imu(frame.imu)).ok();
+  }
+  if (frame.heading.valid) {
+    refused += !estimator.update(heading(frame.heading)).ok();
+  }
+  if (frame.air_data.valid) {
+    refused += !estimator.update(air_data(frame.air_data)).ok();
+  }
+  if (frame.gnss.valid) {
+    refused += !estimator.update(gnss(frame.gnss)).ok();
+  }
   return refused;
 }
 

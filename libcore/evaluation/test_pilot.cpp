@@ -32,7 +32,9 @@ LqrGain discrete_lqr(const Eigen::Matrix<double, 8, 8>& ad, const Eigen::Matrix<
     const Eigen::Matrix<double, 8, 8> next = q + ad.transpose() * p * (ad - bd * k);
     const double change = (next - p).cwiseAbs().maxCoeff();
     p = 0.5 * (next + next.transpose());
-    if (change <= 1e-12 * p.cwiseAbs().maxCoeff()) break;
+    if (change <= 1e-12 * p.cwiseAbs().maxCoeff()) {
+      break;
+    }
   }
   return k;
 }
@@ -40,11 +42,15 @@ LqrGain discrete_lqr(const Eigen::Matrix<double, 8, 8>& ad, const Eigen::Matrix<
 TestPilot::TestPilot(const vehicle::VehicleParams& params, const Scenario& scenario, double step,
                      const vehicle::Environment& env)
     : scenario_(scenario) {
-  if (scenario.legs.empty()) throw std::runtime_error("test pilot: the scenario has no legs");
+  if (scenario.legs.empty()) {
+    throw std::runtime_error("test pilot: the scenario has no legs");
+  }
   // Bryson weights: 1 / (acceptable deviation)^2.
   Eigen::Matrix<double, 8, 8> q = Eigen::Matrix<double, 8, 8>::Zero();
   const double state_scale[8] = {1.0, 1.0, 1.0, 0.1, 0.1, 0.1, 0.05, 0.05};
-  for (int i = 0; i < 8; ++i) q(i, i) = 1.0 / (state_scale[i] * state_scale[i]);
+  for (int i = 0; i < 8; ++i) {
+    q(i, i) = 1.0 / (state_scale[i] * state_scale[i]);
+  }
   const Eigen::Matrix<double, 4, 4> r = Eigen::Matrix<double, 4, 4>::Identity() / (0.02 * 0.02);
   double t = 0.0;
   const vehicle::TrimResult* warm = nullptr;
@@ -73,7 +79,9 @@ TestPilot::TestPilot(const vehicle::VehicleParams& params, const Scenario& scena
 
 vehicle::Controls<double> TestPilot::command(double t, const sim::Truth& truth) const {
   std::size_t leg = 0;
-  while (leg + 1 < starts_.size() && t >= starts_[leg + 1]) ++leg;
+  while (leg + 1 < starts_.size() && t >= starts_[leg + 1]) {
+    ++leg;
+  }
   // Cosine blend (70) from the previous trim over blend_time after the leg starts.
   double w = 1.0;
   if (leg > 0 && scenario_.blend_time > 0.0) {

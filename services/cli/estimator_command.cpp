@@ -62,17 +62,21 @@ void print_table(const ev::EvaluationResult& r, const EvaluateOptions& o, double
                                  : (s.mean < s.bounds.lower ? "pessimistic" : "optimistic"))
               << "\n";
   };
-  for (const auto& s : r.nees) row(s);
+  for (const auto& s : r.nees) {
+    row(s);
+  }
   std::cout << "\nNIS (ensemble average per measurement instant, averaged over the instants)\n";
   std::cout << "  measurement      dim    mean   bounds            inside  verdict\n";
   for (const auto& s : r.nis) {
-    if (s.samples > 0) row(s);
+    if (s.samples > 0) {
+      row(s);
+    }
   }
   std::cout << "\nErrors against the truth (all runs, every 0.1 s after initialisation)\n";
   for (const auto& e : r.errors) {
     std::cout << "  " << std::left << std::setw(20) << e.name << std::right << " RMS "
-              << std::setw(8) << fixed(e.rms, e.unit == "deg" ? 3 : 3) << " " << std::setw(4)
-              << e.unit << "   max " << std::setw(8) << fixed(e.max, 3) << " " << e.unit << "\n";
+              << std::setw(8) << fixed(e.rms, 3) << " " << std::setw(4) << e.unit << "   max "
+              << std::setw(8) << fixed(e.max, 3) << " " << e.unit << "\n";
   }
   std::cout << "\nBiases at the end (mean over runs)      simulated    estimate       sigma  "
                "within 3 sigma  sigma(60 s)  observable\n";
@@ -132,7 +136,9 @@ nlohmann::ordered_json result_json(const ev::EvaluationResult& r, const Evaluate
     series["average"] = s.average;
     j["nees"].push_back(series);
   }
-  for (const auto& s : r.nis) j["nis"].push_back(series_json(s));
+  for (const auto& s : r.nis) {
+    j["nis"].push_back(series_json(s));
+  }
   for (const auto& e : r.errors) {
     j["errors"].push_back({{"name", e.name}, {"unit", e.unit}, {"rms", e.rms}, {"max", e.max}});
   }
@@ -174,7 +180,9 @@ nlohmann::ordered_json result_json(const ev::EvaluationResult& r, const Evaluate
 
 // The traced run's errors against +-3 sigma, one panel per state block axis (gnuplot, PNG).
 void plot(const ev::EvaluationResult& r, const std::string& png) {
-  if (r.trace.empty()) throw CliError("--plot: no traced run (check --trace-run)");
+  if (r.trace.empty()) {
+    throw CliError("--plot: no traced run (check --trace-run)");
+  }
   const auto dir = std::filesystem::temp_directory_path() /
                    ("helix-estimator-plot-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -183,7 +191,9 @@ void plot(const ev::EvaluationResult& r, const std::string& png) {
     std::ofstream out(data);
     for (const ev::TraceSample& s : r.trace) {
       out << s.t;
-      for (int i = 0; i < est::kStates; ++i) out << ' ' << s.error(i) << ' ' << s.sigma(i);
+      for (int i = 0; i < est::kStates; ++i) {
+        out << ' ' << s.error(i) << ' ' << s.sigma(i);
+      }
       out << '\n';
     }
   }
@@ -229,12 +239,16 @@ void plot(const ev::EvaluationResult& r, const std::string& png) {
     gp << "unset multiplot\n";
   }
   const std::string command = "gnuplot '" + script + "'";
-  if (std::system(command.c_str()) != 0) throw CliError("--plot: gnuplot failed (" + command + ")");
+  if (std::system(command.c_str()) != 0) {
+    throw CliError("--plot: gnuplot failed (" + command + ")");
+  }
   std::filesystem::remove_all(dir);
 }
 
 void run_evaluate(const EvaluateOptions& o) {
-  if (o.runs < 1 || o.runs > 10000) throw CliError("--runs must be in 1..10000");
+  if (o.runs < 1 || o.runs > 10000) {
+    throw CliError("--runs must be in 1..10000");
+  }
   ev::EvaluationOptions options;
   options.runs = o.runs;
   options.seed = o.seed;
@@ -265,7 +279,9 @@ void run_evaluate(const EvaluateOptions& o) {
   }
   if (!o.plot.empty()) {
     plot(r, o.plot);
-    if (!o.json) std::cout << "plot: " << o.plot << "\n";
+    if (!o.json) {
+      std::cout << "plot: " << o.plot << "\n";
+    }
   }
 }
 

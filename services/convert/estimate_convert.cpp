@@ -111,7 +111,9 @@ void to_idl(const est::Estimator& e, const std::string& vehicle_id, std::uint64_
   out.omega_body(to_idl(x.omega_body));
   out.attitude(to_idl(x.attitude_euler));
   est::Quaternion q = x.state.attitude;
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the contract's w >= 0
+  if (q.w() < 0.0) {
+    q.coeffs() = -q.coeffs();  // the contract's w >= 0
+  }
   helix::Quaternion quaternion;
   quaternion.w(q.w());
   quaternion.x(q.x());
@@ -129,13 +131,16 @@ void to_idl(const est::Estimator& e, const std::string& vehicle_id, std::uint64_
   constexpr int n = est::kStates;
   out.n(n);
   out.covariance_labels().resize(n);
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
     out.covariance_labels()[static_cast<std::size_t>(i)] =
         est::kCovarianceLabels[static_cast<std::size_t>(i)];
+  }
   const est::Covariance p = est::euler_covariance(e.covariance(), x.state.attitude);
-  out.covariance().resize(static_cast<std::size_t>(n * n));
+  out.covariance().resize(static_cast<std::size_t>(n) * n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) out.covariance()[static_cast<std::size_t>(i * n + j)] = p(i, j);
+    for (int j = 0; j < n; ++j) {
+      out.covariance()[static_cast<std::size_t>(i) * n + j] = p(i, j);
+    }
   }
 }
 

@@ -65,7 +65,9 @@ class EstimatorService {
     while (!hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
       // Block on what comes next: in lock-step, once IMU sample k is in, SimClock k.
       if (lock_step_ && imu_step_ > answered_step_ && !clock_pending_) {
-        if (clock_reader_.take(clock, std::chrono::milliseconds(2))) on_clock(clock);
+        if (clock_reader_.take(clock, std::chrono::milliseconds(2))) {
+          on_clock(clock);
+        }
       } else if (imu_reader_.take(imu, std::chrono::milliseconds(2))) {
         on_imu(imu);
       }
@@ -86,15 +88,25 @@ class EstimatorService {
  private:
   void drain() {
     helix::ImuSample imu;
-    while (imu_reader_.take(imu)) on_imu(imu);
+    while (imu_reader_.take(imu)) {
+      on_imu(imu);
+    }
     helix::SimClock clock;
-    while (clock_reader_.take(clock)) on_clock(clock);
+    while (clock_reader_.take(clock)) {
+      on_clock(clock);
+    }
     helix::HeadingSample heading;
-    while (heading_reader_.take(heading)) note(estimator_.update(hc::from_idl(heading)));
+    while (heading_reader_.take(heading)) {
+      note(estimator_.update(hc::from_idl(heading)));
+    }
     helix::AirDataSample air_data;
-    while (air_data_reader_.take(air_data)) note(estimator_.update(hc::from_idl(air_data)));
+    while (air_data_reader_.take(air_data)) {
+      note(estimator_.update(hc::from_idl(air_data)));
+    }
     helix::GnssSample gnss;
-    while (gnss_reader_.take(gnss)) note(estimator_.update(hc::from_idl(gnss)));
+    while (gnss_reader_.take(gnss)) {
+      note(estimator_.update(hc::from_idl(gnss)));
+    }
   }
 
   void on_imu(const helix::ImuSample& s) {
@@ -102,12 +114,18 @@ class EstimatorService {
     any_imu_ = true;
     const est::UpdateResult& r = estimator_.update(hc::from_idl(s));
     note(r);
-    if (r.ok()) imu_step_ = std::max(imu_step_, s.sim_step());
-    if (!lock_step_) publish(estimator_.estimate().sim_step);
+    if (r.ok()) {
+      imu_step_ = std::max(imu_step_, s.sim_step());
+    }
+    if (!lock_step_) {
+      publish(estimator_.estimate().sim_step);
+    }
   }
 
   void on_clock(const helix::SimClock& c) {
-    if (c.schema_version() != helix::SCHEMA_VERSION) return;
+    if (c.schema_version() != helix::SCHEMA_VERSION) {
+      return;
+    }
     if (c.run_id().to_string() != run_id_) {
       if (!run_id_.empty()) {
         std::cout << "new run '" << c.run_id().to_string() << "': estimator reset" << std::endl;
@@ -130,7 +148,9 @@ class EstimatorService {
   // The time base of the stamps: sim time in simulation (advancing with the wall clock between
   // ticks of a real-time run), UTC otherwise.
   double now() const {
-    if (!have_clock_) return hc::from_idl_time(hd::wall_clock_now());
+    if (!have_clock_) {
+      return hc::from_idl_time(hd::wall_clock_now());
+    }
     return lock_step_ ? clock_time_ : clock_time_ + seconds_since(clock_arrived_);
   }
 
@@ -142,7 +162,9 @@ class EstimatorService {
 
   // Rejected samples: one line a second at most, with the counts so far.
   void note(const est::UpdateResult& r) {
-    if (r.ok()) return;
+    if (r.ok()) {
+      return;
+    }
     ++rejected_;
     if (seconds_since(last_note_) >= 1.0) {
       std::cout << "rejected (" << rejected_ << " so far): " << r.reason.data() << std::endl;
@@ -204,9 +226,7 @@ class EstimatorService {
   std::string run_id_;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_service(int argc, char** argv) {
   hd::block_shutdown_signals();
   CLI::App app{
       "helix-estimator: the state estimate (EKF, section IV-B) from the vehicle's sensors"};
@@ -238,5 +258,15 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "helix-estimator: " << e.what() << std::endl;
     return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_service(argc, argv);
+  } catch (...) {
+    return 1;  // nothing else to say: even the message could not be printed
   }
 }
