@@ -13,3 +13,8 @@ target_link_libraries(helix_plan_convert PUBLIC helix_convert helix_smoother PRI
 # health.idl) <-> libcore/sim.
 add_library(helix_vehicle_convert STATIC vehicle_convert.cpp sim_convert.cpp)
 target_link_libraries(helix_vehicle_convert PUBLIC helix_convert helix_sim PRIVATE helix_warnings)
+
+# helix_estimate_convert: sensor samples and the state estimate (vehicle.idl) <-> libcore/estimator.
+add_library(helix_estimate_convert STATIC estimate_convert.cpp)
+target_link_libraries(helix_estimate_convert PUBLIC helix_vehicle_convert helix_estimator
+  PRIVATE helix_warnings)
