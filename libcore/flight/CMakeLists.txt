@@ -2,4 +2,4 @@
 # trace and the figures of section IV-C.
 add_library(helix_flight STATIC closed_loop.cpp)
 target_include_directories(helix_flight PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
-target_link_libraries(helix_flight PUBLIC helix_control helix_sim PRIVATE helix_warnings)
+target_link_libraries(helix_flight PUBLIC helix_control helix_sim helix_evaluation PRIVATE helix_warnings)

@@ -4,6 +4,9 @@
 #include <memory>
 #include <sstream>
 
+#include "estimator/estimator.hpp"
+#include "evaluation/sim_feed.hpp"
+
 namespace helix::flight {
 namespace {
 
@@ -15,6 +18,17 @@ control::VehicleEstimate truth_estimate(const sim::Truth& t) {
   e.omega_body = t.state.omega_body;
   e.attitude = t.state.attitude;
   e.valid = true;
+  return e;
+}
+
+control::VehicleEstimate estimate_of(const estimator::Estimate& x) {
+  control::VehicleEstimate e;
+  e.t = x.time;
+  e.r_ned = x.state.r_ned;
+  e.v_ned = x.state.v_ned;
+  e.omega_body = x.omega_body;
+  e.attitude = x.attitude_euler;
+  e.valid = x.status == estimator::Status::kOk || x.status == estimator::Status::kDegraded;
   return e;
 }
 
@@ -33,6 +47,24 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
                       std::span<const smoother::PlannedPrimitive> primitives,
                       const FlightOptions& options) {
   FlightResult result;
+  // The lead-in (settle_time): the first sample's trim along its line, before the plan.
+  std::vector<smoother::GoalSample> lead_in;
+  const int n_lead = static_cast<int>(std::round(options.settle_time / 0.1));
+  if (n_lead > 0 && !samples.empty()) {
+    for (int i = 0; i < n_lead; ++i) {
+      smoother::GoalSample g = samples.front();
+      g.t = 0.1 * i;
+      g.r_ned = samples.front().r_ned - samples.front().v_ned * (0.1 * (n_lead - i));
+      lead_in.push_back(g);
+    }
+    const double shift = 0.1 * n_lead;
+    for (smoother::GoalSample g : samples) {
+      g.t += shift;
+      lead_in.push_back(g);
+    }
+    samples = lead_in;
+  }
+  const double plan_start = n_lead > 0 ? 0.1 * n_lead : 0.0;
   // Divergence is judged by the objective limits below, not by the controller's own failsafe
   // bounds (the same for every plan flown).
   control::ControllerConfig config = controller;
@@ -54,7 +86,26 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
   x0.attitude = first.attitude;
   auto sim = std::make_unique<sim::Simulator>(params, sim_config);
   const sim::StepOutput* out = &sim->reset(x0, first.controls);
-  c.update(truth_estimate(out->truth), out->time);
+  std::unique_ptr<estimator::Estimator> ekf;
+  std::unique_ptr<evaluation::SimFeed> feed;
+  if (options.use_estimator) {
+    ekf = std::make_unique<estimator::Estimator>(options.estimator);
+    feed = std::make_unique<evaluation::SimFeed>(sim_config.sensors, options.estimator);
+  }
+  // The feedback of this step: the truth, or the estimate after this step's samples.
+  auto feedback = [&]() {
+    if (!ekf) return truth_estimate(out->truth);
+    feed->feed(out->sensors, *ekf);
+    ekf->check(out->time);
+    return estimate_of(ekf->estimate());
+  };
+  // With the estimator: hold the first controls until the estimate is usable (<= 2 s).
+  control::VehicleEstimate fb = feedback();
+  for (int k = 0; k < 100 && !fb.valid; ++k) {
+    out = &sim->step(first.controls);
+    fb = feedback();
+  }
+  c.update(fb, out->time);
   const control::ControlStatus engaged = c.request_tracking();
   if (!engaged.ok()) {
     result.reason = std::string("tracking refused: ") + engaged.reason.data();
@@ -64,13 +115,17 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
   const auto& w_y = gains.design.weights.w_y;
   const auto& w_u = gains.design.weights.w_u;
   FlightMetrics& m = result.metrics;
-  double sum_r2 = 0.0, sum_cost = 0.0;
+  double sum_r2 = 0.0, sum_cost = 0.0, sum_estimate2 = 0.0;
   std::array<double, control::kOutputs> sum_y2{};
   const double dt = sim->step_period();
+  bool first_step = true;
   while (out->ok() && out->time <= end_time) {
-    const control::ControlOutput& u = c.update(truth_estimate(out->truth), out->time);
+    if (!first_step) fb = feedback();
+    first_step = false;
+    const control::ControlOutput& u = c.update(fb, out->time);
     const sim::Truth& t = out->truth;
-    const bool tracking = u.mode == control::ControlMode::kTracking;
+    // Scored while tracking the plan itself (not its lead-in).
+    const bool tracking = u.mode == control::ControlMode::kTracking && u.goal_t >= plan_start;
     m.completed = m.completed || u.trajectory_complete;
     // Figures over the plan only (TRACKING); the hold after the end is flown but not scored.
     if (tracking) {
@@ -88,6 +143,7 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
                             u.controls.theta0_tr - u.controls_goal.theta0_tr};
       for (int i = 0; i < 4; ++i) cost += w_u[static_cast<std::size_t>(i)] * du[i] * du[i];
       sum_cost += cost;
+      sum_estimate2 += (fb.r_ned - t.state.r_ned).squaredNorm();
       ++m.steps;
       m.max_load_factor = std::max(m.max_load_factor, t.load_factor);
       m.max_load_factor_goal = std::max(m.max_load_factor_goal, u.load_factor_goal);
@@ -135,6 +191,7 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
   m.rms_position_error = std::sqrt(sum_r2 / n);
   for (std::size_t i = 0; i < sum_y2.size(); ++i) m.rms_output_error[i] = std::sqrt(sum_y2[i] / n);
   m.cost = sum_cost / n;
+  m.rms_estimate_position_error = std::sqrt(sum_estimate2 / n);
   return result;
 }
 

@@ -1,7 +1,7 @@
 // The closed loop of section IV-B flown in-process, lock-step and deterministic: the simulator,
-// the tracking controller on the truth (or, once given, an estimator), a sampled plan. Used by
-// `helix controller fly | tune` and the tests; the distributed run of the same loop is the
-// five services over DDS. Records a trace and the figures of section IV-C.
+// the tracking controller on the truth or on the EKF's estimate of the simulated sensors, a
+// sampled plan. Used by `helix controller fly | tune` and the tests; the distributed run of the
+// same loop is the five services over DDS. Records a trace and the figures of section IV-C.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control/tracking_controller.hpp"
+#include "estimator/estimator_config.hpp"
 #include "sim/simulator.hpp"
 #include "smoother/plan.hpp"
 
@@ -27,6 +28,15 @@ struct FlightOptions {
   double extra_time = 10.0;  // s flown after the plan's end (arrival trim held)
   int trace_decimation = 5;  // one trace sample every N control steps (0: no trace)
   double n_max = 1.5;        // the maneuvers' load-factor limit (time above it is counted)
+  // Feedback: the truth, or the estimator fed with the simulator's sensors (the controller
+  // engages once the estimate is usable; until then the plan's first controls are held).
+  bool use_estimator = false;
+  estimator::EstimatorConfig estimator;
+  // A lead-in: the plan is preceded by this long of its first sample's trim along its line, and
+  // the vehicle starts there, tracking; the figures count from the plan's first sample. With the
+  // estimator this lets it converge first (GNSS alone starts it metres off), as an operator
+  // engages tracking on a healthy estimate.
+  double settle_time = 0.0;  // s
 };
 
 struct TraceSample {
@@ -54,6 +64,7 @@ struct FlightMetrics {
   std::array<double, control::kOutputs> rms_output_error{};   // y - y*
   double cost = 0.0;  // (63) on the flight: mean of (y-y*)^T W_y (y-y*) + (u-u*)^T W_u (u-u*)
   std::uint64_t steps = 0;
+  double rms_estimate_position_error = 0.0;  // m, |r_estimate - r_truth| (with the estimator)
 };
 
 struct FlightResult {

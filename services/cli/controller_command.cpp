@@ -36,6 +36,9 @@ struct ControllerOptions {
   bool quiet_sim = false;
   bool no_compensator = false;
   bool json = false;
+  std::string feedback = "truth";
+  double settle_time = -1.0;  // < 0: 10 s with the estimator, 0 on the truth
+  std::string estimator_config;
   std::string trace;
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
 };
@@ -176,6 +179,15 @@ void run_fly(const ControllerOptions& o) {
   cc.compensator = !o.no_compensator;
   flight::FlightOptions fo;
   fo.trace_decimation = o.trace.empty() ? 0 : 5;
+  fo.use_estimator = o.feedback == "estimate";
+  fo.settle_time = o.settle_time >= 0.0 ? o.settle_time : (fo.use_estimator ? 10.0 : 0.0);
+  if (!o.estimator_config.empty()) {
+    try {
+      fo.estimator = estimator::load_estimator_config(o.estimator_config);
+    } catch (const std::exception& e) {
+      throw CliError(e.what());
+    }
+  }
   const flight::FlightResult r =
       flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
                        plan.smoother->primitives(), fo);
@@ -199,7 +211,10 @@ void run_fly(const ControllerOptions& o) {
                                     {"rms_position_error", m.rms_position_error},
                                     {"max_position_error", m.max_position_error},
                                     {"rms_output_error", rms},
-                                    {"cost", m.cost}};
+                                    {"cost", m.cost},
+                                    {"feedback", o.feedback},
+                                    {"rms_estimate_position_error",
+                                     fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
 
@@ -231,6 +246,11 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--scheduling", o->scheduling, "arrival | interpolated gains on maneuvers")
       ->check(CLI::IsMember({"arrival", "interpolated"}));
   fly->add_flag("--no-compensator", o->no_compensator, "Without the drift/heading PI (67)-(68)");
+  fly->add_option("--feedback", o->feedback, "truth | estimate (the EKF on the sim's sensors)")
+      ->check(CLI::IsMember({"truth", "estimate"}));
+  fly->add_option("--estimator-config", o->estimator_config, "Estimator configuration (YAML)");
+  fly->add_option("--settle-time", o->settle_time,
+                  "Seconds flown in trim hold before the plan (default 10 with the estimator)");
   fly->add_option("--trace", o->trace, "Write the flight's trace (CSV, every 0.1 s) here");
   fly->add_option("--compensator", o->compensator,
                   "PI gains (67)-(68): kp along b1, b2, b3, heading, ki the same, kd b1, b2, b3")
