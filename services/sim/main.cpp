@@ -193,16 +193,8 @@ class SimService {
   // runs at 1 Hz).
   void report(const helix::sim::StepOutput& out) {
     const hc::SimHealth health = hc::health_of(out);
-    const auto now = Clock::now();
-    if (health.state != health_state_ ||
-        (health.reason != health_reason_ && now - health_sent_ >= std::chrono::seconds(1))) {
-      health_.set_state(health.state, health.reason);
-      if (health.state != health_state_ && !health.reason.empty()) {
-        std::cerr << "helix-sim: " << health.reason << std::endl;
-      }
-      health_state_ = health.state;
-      health_reason_ = health.reason;
-      health_sent_ = now;
+    if (health_.update(health.state, health.reason) && !health.reason.empty()) {
+      std::cerr << "helix-sim: " << health.reason << std::endl;
     }
   }
 
@@ -238,9 +230,6 @@ class SimService {
   std::optional<helix::sim::FlightLogWriter> recorder_;
   helix::GeodeticPoint origin_;
   std::uint64_t imu_seq_ = 0, gnss_seq_ = 0, heading_seq_ = 0, air_data_seq_ = 0;
-  helix::HealthState health_state_ = helix::HEALTH_STATE_STARTING;
-  std::string health_reason_;
-  Clock::time_point health_sent_{};
   bool stopping_ = false;
 };
 
