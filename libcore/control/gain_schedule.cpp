@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config/yaml_fields.hpp"
+
 #include <cmath>
 #include <fstream>
 
@@ -41,41 +43,29 @@ void emit_array(YAML::Emitter& out, const char* key, const std::array<double, N>
   out << YAML::EndSeq;
 }
 
-// A YAML node that must be present, with `where` naming the file and field.
-YAML::Node need(const YAML::Node& node, const std::string& key, const std::string& where) {
-  const YAML::Node n = node[key];
-  if (!n) throw GainScheduleError(where + "." + key + ": missing field");
+using Fields = config::YamlFields<GainScheduleError>;
+
+// parent[key], which must be present; fails at "<path>.<key>: missing field".
+YAML::Node need(const Fields& f, const YAML::Node& parent, const std::string& path,
+                const std::string& key) {
+  const YAML::Node n = parent[key];
+  if (!n) f.fail(Fields::join(path, key), "missing field");
   return n;
 }
 
-double number(const YAML::Node& node, const std::string& key, const std::string& where) {
-  const YAML::Node n = need(node, key, where);
-  double v = 0.0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw GainScheduleError(where + "." + key + ": not a number");
-  }
-  if (!std::isfinite(v)) throw GainScheduleError(where + "." + key + ": not finite");
-  return v;
+double number(const Fields& f, const YAML::Node& parent, const std::string& path,
+              const std::string& key) {
+  return f.number(need(f, parent, path, key), Fields::join(path, key));
 }
 
 template <std::size_t N>
-std::array<double, N> numbers(const YAML::Node& node, const std::string& key,
-                              const std::string& where) {
-  const YAML::Node n = need(node, key, where);
-  if (!n.IsSequence() || n.size() != N) {
-    throw GainScheduleError(where + "." + key + ": needs " + std::to_string(N) + " numbers");
-  }
+std::array<double, N> numbers(const Fields& f, const YAML::Node& parent, const std::string& path,
+                              const std::string& key) {
+  const std::string field = Fields::join(path, key);
+  const YAML::Node n = need(f, parent, path, key);
+  if (!n.IsSequence() || n.size() != N) f.fail(field, "needs " + std::to_string(N) + " numbers");
   std::array<double, N> a{};
-  for (std::size_t i = 0; i < N; ++i) {
-    try {
-      a[i] = n[i].as<double>();
-    } catch (const YAML::Exception&) {
-      throw GainScheduleError(where + "." + key + ": not a number");
-    }
-    if (!std::isfinite(a[i])) throw GainScheduleError(where + "." + key + ": not finite");
-  }
+  for (std::size_t i = 0; i < N; ++i) a[i] = f.number(n[i], Fields::at(field, i));
   return a;
 }
 
@@ -163,56 +153,51 @@ void save_gain_schedule(const GainSchedule& s, const std::string& path) {
 }
 
 GainSchedule load_gain_schedule(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw GainScheduleError(path + ": cannot open");
-  } catch (const YAML::Exception& e) {
-    throw GainScheduleError(path + ": not YAML: " + e.what());
-  }
+  const Fields f(path);
+  const YAML::Node root =
+      f.parse(config::read_text_file<GainScheduleError>(path, "cannot open"), "not YAML");
   if (!root.IsMap()) throw GainScheduleError(path + ": not a gains file");
-  const double version = number(root, "format_version", path);
+  const double version = number(f, root, "", "format_version");
   if (version != kGainsFormatVersion) {
-    throw GainScheduleError(path + ": format_version " + std::to_string(static_cast<int>(version)) +
-                            " is not " + std::to_string(kGainsFormatVersion));
+    f.fail("format_version", std::to_string(static_cast<int>(version)) + " is not " +
+                                 std::to_string(kGainsFormatVersion));
   }
   GainSchedule s;
-  s.library_id = need(root, "library_id", path).as<std::string>();
-  s.library_revision = static_cast<std::uint64_t>(number(root, "library_revision", path));
-  const YAML::Node d = need(root, "design", path);
-  const std::string dw = path + ": design";
-  s.design.weights.w_y = numbers<kOutputs>(d, "w_y", dw);
-  s.design.weights.w_u = numbers<kControls>(d, "w_u", dw);
-  s.design.actuator_time_constant = number(d, "actuator_time_constant", dw);
-  const std::array<double, 4> sd = numbers<4>(d, "initial_sd", dw);
+  s.library_id = f.as<std::string>(need(f, root, "", "library_id"), "library_id", "not a string");
+  s.library_revision = static_cast<std::uint64_t>(number(f, root, "", "library_revision"));
+  const YAML::Node d = need(f, root, "", "design");
+  s.design.weights.w_y = numbers<kOutputs>(f, d, "design", "w_y");
+  s.design.weights.w_u = numbers<kControls>(f, d, "design", "w_u");
+  s.design.actuator_time_constant = number(f, d, "design", "actuator_time_constant");
+  const std::array<double, 4> sd = numbers<4>(f, d, "design", "initial_sd");
   s.design.sd_velocity = sd[0];
   s.design.sd_rate = sd[1];
   s.design.sd_angle = sd[2];
   s.design.sd_servo = sd[3];
-  const YAML::Node c = need(root, "compensator", path);
-  const std::string cw = path + ": compensator";
-  s.compensator.period = number(c, "period", cw);
-  s.compensator.kp = numbers<3>(c, "kp", cw);
-  s.compensator.ki = numbers<3>(c, "ki", cw);
-  s.compensator.kd = numbers<3>(c, "kd", cw);
-  s.compensator.kp_heading = number(c, "kp_heading", cw);
-  s.compensator.ki_heading = number(c, "ki_heading", cw);
-  s.compensator.max_correction = numbers<4>(c, "max_correction", cw);
-  if (!(s.compensator.period > 0.0)) throw GainScheduleError(cw + ".period: must be > 0");
-  const YAML::Node trims = need(root, "trims", path);
-  if (!trims.IsSequence()) throw GainScheduleError(path + ": trims: not a list");
+  const YAML::Node c = need(f, root, "", "compensator");
+  s.compensator.period = number(f, c, "compensator", "period");
+  s.compensator.kp = numbers<3>(f, c, "compensator", "kp");
+  s.compensator.ki = numbers<3>(f, c, "compensator", "ki");
+  s.compensator.kd = numbers<3>(f, c, "compensator", "kd");
+  s.compensator.kp_heading = number(f, c, "compensator", "kp_heading");
+  s.compensator.ki_heading = number(f, c, "compensator", "ki_heading");
+  s.compensator.max_correction = numbers<4>(f, c, "compensator", "max_correction");
+  if (!(s.compensator.period > 0.0)) f.fail("compensator.period", "must be > 0");
+  const YAML::Node trims = need(f, root, "", "trims");
+  if (!trims.IsSequence()) f.fail("trims", "not a list");
   for (std::size_t i = 0; i < trims.size(); ++i) {
-    const std::string w = path + ": trims[" + std::to_string(i) + "]";
+    const std::string w = Fields::at("trims", i);
     TrimGain g;
-    g.trim_id = static_cast<std::uint32_t>(number(trims[i], "trim_id", w));
-    g.status = status_of(need(trims[i], "status", w).as<std::string>(), w + ".status");
-    g.reason = need(trims[i], "reason", w).as<std::string>();
-    g.iterations = static_cast<int>(number(trims[i], "iterations", w));
-    g.cost = number(trims[i], "cost", w);
-    g.lqr_cost = number(trims[i], "lqr_cost", w);
+    g.trim_id = static_cast<std::uint32_t>(number(f, trims[i], w, "trim_id"));
+    g.status =
+        status_of(f.as<std::string>(need(f, trims[i], w, "status"), w + ".status", "not a string"),
+                  path + ": " + w + ".status");
+    g.reason = f.as<std::string>(need(f, trims[i], w, "reason"), w + ".reason", "not a string");
+    g.iterations = static_cast<int>(number(f, trims[i], w, "iterations"));
+    g.cost = number(f, trims[i], w, "cost");
+    g.lqr_cost = number(f, trims[i], w, "lqr_cost");
     const std::array<double, kControls* kOutputs> k =
-        numbers<kControls * kOutputs>(trims[i], "k", w);
+        numbers<kControls * kOutputs>(f, trims[i], w, "k");
     for (int r = 0; r < kControls; ++r) {
       for (int col = 0; col < kOutputs; ++col)
         g.k(r, col) = k[static_cast<std::size_t>(r * kOutputs + col)];

@@ -5,5 +5,5 @@ add_library(helix_estimator STATIC
   estimator.cpp
   estimator_config.cpp)
 target_include_directories(helix_estimator PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
-target_link_libraries(helix_estimator PUBLIC helix_kinematics Eigen3::Eigen yaml-cpp
+target_link_libraries(helix_estimator PUBLIC helix_kinematics helix_config Eigen3::Eigen
                                       PRIVATE helix_warnings)

@@ -2,9 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config/yaml_fields.hpp"
+
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <variant>
 #include <vector>
 
@@ -232,12 +232,8 @@ void validate(const EstimatorConfig& c, const std::string& o) {
 
 EstimatorConfig parse_estimator_config(const std::string& yaml_text, const std::string& origin) {
   EstimatorConfig c;
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw EstimatorConfigError(origin + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root =
+      config::YamlFields<EstimatorConfigError>(origin).parse(yaml_text, "not valid YAML");
   if (root && !root.IsNull()) {
     read_map(origin, root, "", fields(c));
   }
@@ -246,13 +242,9 @@ EstimatorConfig parse_estimator_config(const std::string& yaml_text, const std::
 }
 
 EstimatorConfig load_estimator_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw EstimatorConfigError(path + ": cannot open the estimator configuration");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_estimator_config(text.str(), path);
+  return parse_estimator_config(
+      config::read_text_file<EstimatorConfigError>(path, "cannot open the estimator configuration"),
+      path);
 }
 
 }  // namespace helix::estimator
