@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <memory>
-#include <sstream>
 
 #include "estimator/estimator.hpp"
 #include "evaluation/sim_feed.hpp"
@@ -30,12 +29,6 @@ control::VehicleEstimate estimate_of(const estimator::Estimate& x) {
   e.attitude = x.attitude_euler;
   e.valid = x.status == estimator::Status::kOk || x.status == estimator::Status::kDegraded;
   return e;
-}
-
-std::string at_time(const char* what, double value, double t) {
-  std::ostringstream s;
-  s << what << " " << value << " at t = " << t << " s";
-  return s.str();
 }
 
 }  // namespace
@@ -112,86 +105,51 @@ FlightResult fly_plan(const vehicle::VehicleParams& params, const library::Motio
     return result;
   }
   const double end_time = samples.back().t + options.extra_time;
-  const auto& w_y = gains.design.weights.w_y;
-  const auto& w_u = gains.design.weights.w_u;
-  FlightMetrics& m = result.metrics;
-  double sum_r2 = 0.0, sum_cost = 0.0, sum_estimate2 = 0.0;
-  std::array<double, control::kOutputs> sum_y2{};
-  const double dt = sim->step_period();
+  const std::size_t max_samples =
+      static_cast<std::size_t>((end_time - out->time) / sim->step_period()) + 2;
+  result.samples.reserve(max_samples);
   bool first_step = true;
+  std::string failsafe_reason;
   while (out->ok() && out->time <= end_time) {
     if (!first_step) fb = feedback();
     first_step = false;
     const control::ControlOutput& u = c.update(fb, out->time);
     const sim::Truth& t = out->truth;
-    // Scored while tracking the plan itself (not its lead-in).
-    const bool tracking = u.mode == control::ControlMode::kTracking && u.goal_t >= plan_start;
-    m.completed = m.completed || u.trajectory_complete;
-    // Figures over the plan only (TRACKING); the hold after the end is flown but not scored.
-    if (tracking) {
-      const double e_r = u.r_ned_error.norm();
-      sum_r2 += e_r * e_r;
-      m.max_position_error = std::max(m.max_position_error, e_r);
-      double cost = 0.0;
-      for (int i = 0; i < control::kOutputs; ++i) {
-        const double e = u.y_error(i);
-        sum_y2[static_cast<std::size_t>(i)] += e * e;
-        cost += w_y[static_cast<std::size_t>(i)] * e * e;
-      }
-      const double du[4] = {u.controls.a1 - u.controls_goal.a1, u.controls.b1 - u.controls_goal.b1,
-                            u.controls.theta0_mr - u.controls_goal.theta0_mr,
-                            u.controls.theta0_tr - u.controls_goal.theta0_tr};
-      for (int i = 0; i < 4; ++i) cost += w_u[static_cast<std::size_t>(i)] * du[i] * du[i];
-      sum_cost += cost;
-      sum_estimate2 += (fb.r_ned - t.state.r_ned).squaredNorm();
-      ++m.steps;
-      m.max_load_factor = std::max(m.max_load_factor, t.load_factor);
-      m.max_load_factor_goal = std::max(m.max_load_factor_goal, u.load_factor_goal);
-      if (t.load_factor > options.n_max) m.time_above_n_max += dt;
+    FlightSample s;
+    s.t = t.time;
+    s.r_ned = t.state.r_ned;
+    s.r_goal = fb.r_ned - u.r_ned_error;  // r* of the closest point (64)
+    s.y = truth_outputs(t.velocity_ned, t.state.omega_body, t.state.attitude);
+    s.y_goal = u.y_goal;
+    s.load_factor = t.load_factor;
+    s.load_factor_goal = u.load_factor_goal;
+    s.controls = u.controls;
+    s.controls_goal = u.controls_goal;
+    s.mode = u.mode;
+    // Scored while tracking the plan itself (not its lead-in, not the hold after its end).
+    s.scored = u.mode == control::ControlMode::kTracking && u.goal_t >= plan_start &&
+               !u.trajectory_complete;
+    s.trajectory_complete = u.trajectory_complete;
+    s.estimate_error = ekf ? (fb.r_ned - t.state.r_ned).norm() : 0.0;
+    result.samples.push_back(s);
+    if (!divergence_of(s, options.divergence).empty()) {
+      if (u.mode == control::ControlMode::kFailsafe) failsafe_reason = u.status.reason.data();
+      break;
     }
-    if (options.trace_decimation > 0 &&
-        t.step % static_cast<std::uint64_t>(options.trace_decimation) == 0) {
-      TraceSample s;
-      s.t = t.time;
-      s.r_ned = t.state.r_ned;
-      s.r_goal = t.state.r_ned - u.r_ned_error;
-      s.omega_body = t.state.omega_body;
-      s.y = u.y;
-      s.y_goal = u.y_goal;
-      s.omega_goal = smoother::Vec3d(u.y_goal(3), u.y_goal(4), 0.0);
-      s.load_factor = t.load_factor;
-      s.load_factor_goal = u.load_factor_goal;
-      s.controls = u.controls;
-      s.mode = u.mode;
-      result.trace.push_back(s);
-    }
-    const DivergenceLimits& d = options.divergence;
-    if (tracking && u.r_ned_error.norm() > d.position_error) {
-      m.diverged = true;
-      m.divergence = at_time("position error [m]", u.r_ned_error.norm(), t.time);
-    } else if (std::abs(t.state.attitude.phi) > d.bank) {
-      m.diverged = true;
-      m.divergence = at_time("bank angle [rad]", t.state.attitude.phi, t.time);
-    } else if (t.load_factor > d.load_factor) {
-      m.diverged = true;
-      m.divergence = at_time("load factor", t.load_factor, t.time);
-    } else if (u.mode == control::ControlMode::kFailsafe) {
-      m.diverged = true;
-      m.divergence = std::string("controller failsafe: ") + u.status.reason.data();
-    }
-    if (m.diverged) break;
     out = &sim->step(u.controls);
   }
+  MetricsOptions mo;
+  mo.divergence = options.divergence;
+  mo.n_max = options.n_max;
+  mo.w_y = gains.design.weights.w_y;
+  mo.w_u = gains.design.weights.w_u;
+  result.metrics = measure_flight(result.samples, mo);
+  FlightMetrics& m = result.metrics;
+  if (!failsafe_reason.empty()) m.divergence += ": " + failsafe_reason;
   if (!out->ok()) {
     m.diverged = true;
     m.divergence = "simulation stopped: " + out->reason;
   }
-  m.flight_time = out->time;
-  const double n = std::max<double>(1.0, static_cast<double>(m.steps));
-  m.rms_position_error = std::sqrt(sum_r2 / n);
-  for (std::size_t i = 0; i < sum_y2.size(); ++i) m.rms_output_error[i] = std::sqrt(sum_y2[i] / n);
-  m.cost = sum_cost / n;
-  m.rms_estimate_position_error = std::sqrt(sum_estimate2 / n);
   return result;
 }
 

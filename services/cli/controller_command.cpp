@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
+#include "flight/flight_csv.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
 #include "smoother/mission_file.hpp"
@@ -113,26 +114,6 @@ void run_gains(const ControllerOptions& o) {
   }
 }
 
-// One row per trace sample: t, r, r*, y, y*, n, n*, u, mode (SI, rad).
-void write_trace(const std::vector<flight::TraceSample>& trace, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw CliError(path + ": cannot open for writing");
-  f << "t,n,e,d,n_goal,e_goal,d_goal";
-  for (const char* name : ct::kOutputNames) f << ',' << name;
-  for (const char* name : ct::kOutputNames) f << ',' << name << "_goal";
-  f << ",load_factor,load_factor_goal,a1,b1,theta0_mr,theta0_tr,mode\n";
-  f << std::setprecision(10);
-  for (const flight::TraceSample& s : trace) {
-    f << s.t << ',' << s.r_ned.x() << ',' << s.r_ned.y() << ',' << s.r_ned.z() << ','
-      << s.r_goal.x() << ',' << s.r_goal.y() << ',' << s.r_goal.z();
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y(i);
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y_goal(i);
-    f << ',' << s.load_factor << ',' << s.load_factor_goal << ',' << s.controls.a1 << ','
-      << s.controls.b1 << ',' << s.controls.theta0_mr << ',' << s.controls.theta0_tr << ','
-      << ct::to_string(s.mode) << '\n';
-  }
-}
-
 void run_fly(const ControllerOptions& o) {
   const vehicle::VehicleParams params = load_vehicle(o.vehicle);
   const library::MotionLibrary lib = load_library(o.library);
@@ -178,7 +159,6 @@ void run_fly(const ControllerOptions& o) {
                                                  : ct::GainScheduling::kArrivalTrim;
   cc.compensator = !o.no_compensator;
   flight::FlightOptions fo;
-  fo.trace_decimation = o.trace.empty() ? 0 : 5;
   fo.use_estimator = o.feedback == "estimate";
   fo.settle_time = o.settle_time >= 0.0 ? o.settle_time : (fo.use_estimator ? 10.0 : 0.0);
   if (!o.estimator_config.empty()) {
@@ -192,7 +172,11 @@ void run_fly(const ControllerOptions& o) {
       flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
                        plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
-  if (!o.trace.empty()) write_trace(r.trace, o.trace);
+  if (!o.trace.empty()) {
+    std::ofstream f(o.trace);
+    f << flight::write_flight_csv(r.samples, 5);
+    if (!f) throw CliError(o.trace + ": cannot write the flight's trace");
+  }
   const flight::FlightMetrics& m = r.metrics;
   nlohmann::ordered_json rms = nlohmann::ordered_json::object();
   for (int i = 0; i < ct::kOutputs; ++i) {
