@@ -126,21 +126,37 @@ bool Smoother::record_instant_turn(std::size_t r, int turn, double xi_next, doub
 }
 
 // Every blend (71) must stay within its two trims: holds of at least Δt (Δt/2 at the ends).
-bool Smoother::check_cosine_support(double support) {
-  double shortest = std::numeric_limits<double>::infinity();
-  int where = -1;
-  for (std::size_t i = 0; i < n_primitives_; ++i) {
-    const bool end = i == 0 || i + 1 == n_primitives_;
-    const double usable = end ? 2.0 * primitives_[i].duration : primitives_[i].duration;
-    if (usable < shortest) {
-      shortest = usable;
-      where = int(i);
-    }
+namespace {
+
+// How much of primitive i a cosine blend may use: its duration, twice that at the chain's ends.
+double usable_hold(std::span<const PlannedPrimitive> p, std::size_t i) {
+  const bool end = i == 0 || i + 1 == p.size();
+  return end ? 2.0 * p[i].duration : p[i].duration;
+}
+
+std::size_t shortest_hold(std::span<const PlannedPrimitive> p) {
+  std::size_t where = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (usable_hold(p, i) < usable_hold(p, where)) where = i;
   }
-  if (n_primitives_ > 1 && support > shortest) {
-    return fail(PlanError::kBadOptions, primitives_[where].waypoint,
+  return where;
+}
+
+}  // namespace
+
+double largest_cosine_support(std::span<const PlannedPrimitive> primitives) {
+  if (primitives.size() < 2) return std::numeric_limits<double>::infinity();
+  return usable_hold(primitives, shortest_hold(primitives));
+}
+
+bool Smoother::check_cosine_support(double support) {
+  const std::span<const PlannedPrimitive> chain(primitives_.data(), n_primitives_);
+  if (chain.size() < 2) return true;
+  const std::size_t where = shortest_hold(chain);
+  if (support > usable_hold(chain, where)) {
+    return fail(PlanError::kBadOptions, chain[where].waypoint,
                 "cosine support %.3f s exceeds the shortest trim hold %.3f s (primitive %d)",
-                support, shortest, where);
+                support, usable_hold(chain, where), static_cast<int>(where));
   }
   return true;
 }

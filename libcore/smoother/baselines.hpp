@@ -10,4 +10,15 @@
 // the shortest trim hold (the paper's 4.48 s limit), else the plan is rejected.
 #pragma once
 
+#include <span>
+
 #include "smoother/smoother.hpp"
+
+namespace helix::smoother {
+
+// The largest support Δt of (70)-(71) the sequence allows: its shortest trim hold (the first and
+// the last primitive count double: they are blended on one side only). A longer support would
+// blend across a whole hold, making its coasting time negative. Infinity for one primitive.
+double largest_cosine_support(std::span<const PlannedPrimitive> primitives);
+
+}  // namespace helix::smoother

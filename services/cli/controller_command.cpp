@@ -2,6 +2,7 @@
 // with their report and gains file, and the closed loop of section IV-B flown in-process on a
 // mission (libcore sim + controller, lock-step, no DDS) with the figures of section IV-C.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "flight/flight_csv.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
+#include "smoother/baselines.hpp"
 #include "smoother/mission_file.hpp"
 #include "smoother/sized_plan.hpp"
 #include "vehicle/vehicle_file.hpp"
@@ -41,6 +43,7 @@ struct ControllerOptions {
   double settle_time = -1.0;  // < 0: 10 s with the estimator, 0 on the truth
   std::string estimator_config;
   std::string trace;
+  std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
 };
 
@@ -142,6 +145,21 @@ void run_fly(const ControllerOptions& o) {
   }
   sm::PlanOptions options = file.options;
   if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
+  if (o.cosine_support == "largest") {
+    // The instant sequence's shortest hold: the paper's largest support (4.48 s there).
+    sm::PlanOptions instant = options;
+    instant.mode = sm::PlanningMode::kInstantSwitch;
+    const sm::SizedPlan p = sm::plan_sized(lib, file.mission(), instant);
+    if (!p.ok()) throw CliError(std::string("plan rejected: ") + p.status.reason.data());
+    options.cosine_support = sm::largest_cosine_support(p.smoother->primitives());
+  } else if (!o.cosine_support.empty()) {
+    char* end = nullptr;
+    options.cosine_support = std::strtod(o.cosine_support.c_str(), &end);
+    if (*end != '\0' || !(options.cosine_support > 0.0)) {
+      throw CliError("--cosine-support: expected a positive number of seconds or 'largest', got '" +
+                     o.cosine_support + "'");
+    }
+  }
   const sm::SizedPlan plan = sm::plan_sized(lib, file.mission(), options);
   if (!plan.ok()) throw CliError(std::string("plan rejected: ") + plan.status.reason.data());
   sim::SimConfig sim_config;
@@ -174,7 +192,7 @@ void run_fly(const ControllerOptions& o) {
   if (!r.ok()) throw CliError(r.reason);
   if (!o.trace.empty()) {
     std::ofstream f(o.trace);
-    f << flight::write_flight_csv(r.samples, 5);
+    f << flight::write_flight_csv(r.samples);
     if (!f) throw CliError(o.trace + ": cannot write the flight's trace");
   }
   const flight::FlightMetrics& m = r.metrics;
@@ -190,6 +208,7 @@ void run_fly(const ControllerOptions& o) {
       {"divergence", m.divergence},
       {"flight_time", m.flight_time},
       {"plan_time", plan.smoother->total_time()},
+      {"cosine_support", options.cosine_support},
       {"max_load_factor", m.max_load_factor},
       {"max_load_factor_goal", m.max_load_factor_goal},
       {"time_above_n_max", m.time_above_n_max},
@@ -235,7 +254,9 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--estimator-config", o->estimator_config, "Estimator configuration (YAML)");
   fly->add_option("--settle-time", o->settle_time,
                   "Seconds flown in trim hold before the plan (default 10 with the estimator)");
-  fly->add_option("--trace", o->trace, "Write the flight's trace (CSV, every 0.1 s) here");
+  fly->add_option("--trace", o->trace, "Write the flight's samples (CSV, every control period)");
+  fly->add_option("--cosine-support", o->cosine_support,
+                  "Support of (70)-(71) [s], or 'largest' (the shortest trim hold)");
   fly->add_option("--compensator", o->compensator,
                   "PI gains (67)-(68): kp along b1, b2, b3, heading, ki the same, kd b1, b2, b3")
       ->delimiter(',')

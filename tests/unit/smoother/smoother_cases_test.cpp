@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "plan_checks.hpp"
+#include "smoother/baselines.hpp"
 #include "smoother/fillet.hpp"
 
 namespace helix::smoother::test {
@@ -115,6 +116,21 @@ TEST(SmootherCases, ReferenceMissionBaselines) {
   const PlanStatus& status = smoother.plan(mission, options);
   EXPECT_FALSE(status.ok());
   EXPECT_NE(std::string(status.reason.data()).find("cosine support"), std::string::npos);
+  // The largest support is the shortest hold of the instant sequence (its ends count double):
+  // planned exactly at it, accepted; a millisecond more, refused.
+  PlanOptions instant;
+  instant.mode = PlanningMode::kInstantSwitch;
+  ASSERT_TRUE(smoother.plan(mission, instant).ok());
+  const std::span<const PlannedPrimitive> chain = smoother.primitives();
+  double shortest = 2.0 * std::min(chain.front().duration, chain.back().duration);
+  for (std::size_t i = 1; i + 1 < chain.size(); ++i)
+    shortest = std::min(shortest, chain[i].duration);
+  const double largest = largest_cosine_support(chain);
+  EXPECT_DOUBLE_EQ(largest, shortest);
+  options.cosine_support = largest;
+  EXPECT_TRUE(smoother.plan(mission, options).ok()) << smoother.status().reason.data();
+  options.cosine_support = largest + 1e-3;
+  EXPECT_FALSE(smoother.plan(mission, options).ok());
 }
 
 TEST(SmootherCases, StrategiesPickDifferentTurns) {
