@@ -3,6 +3,7 @@
 // mission (libcore sim + controller, lock-step, no DDS) with the figures of section IV-C.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
 #include "flight/flight_csv.hpp"
+#include "flight_json.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
 #include "smoother/baselines.hpp"
@@ -42,7 +44,7 @@ struct ControllerOptions {
   std::string feedback = "truth";
   double settle_time = -1.0;  // < 0: 10 s with the estimator, 0 on the truth
   std::string estimator_config;
-  std::string trace;
+  std::string run_dir;
   std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
 };
@@ -115,6 +117,12 @@ void run_gains(const ControllerOptions& o) {
     }
     if (!o.json) std::cout << "gains written to " << o.out << '\n';
   }
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  if (!f) throw CliError(path + ": cannot write");
 }
 
 void run_fly(const ControllerOptions& o) {
@@ -190,34 +198,23 @@ void run_fly(const ControllerOptions& o) {
       flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
                        plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
-  if (!o.trace.empty()) {
-    std::ofstream f(o.trace);
-    f << flight::write_flight_csv(r.samples);
-    if (!f) throw CliError(o.trace + ": cannot write the flight's trace");
+  RunDescription run;
+  run.plan = sm::to_string(options.mode);
+  run.noise = !o.quiet_sim;
+  run.feedback = o.feedback;
+  run.cosine_support =
+      options.mode == sm::PlanningMode::kCosineInterpolation ? options.cosine_support : 0.0;
+  run.n_max = fo.n_max;
+  run.plan_time = plan.smoother->total_time();
+  run.gains = o.gains;
+  run.source = "in-process lock-step";
+  nlohmann::ordered_json j = run_json(run);
+  j["metrics"] = metrics_json(r.metrics, fo.use_estimator);
+  if (!o.run_dir.empty()) {
+    std::filesystem::create_directories(o.run_dir);
+    write_text(o.run_dir + "/flight.csv", flight::write_flight_csv(r.samples));
+    write_text(o.run_dir + "/run.json", j.dump(1) + "\n");
   }
-  const flight::FlightMetrics& m = r.metrics;
-  nlohmann::ordered_json rms = nlohmann::ordered_json::object();
-  for (int i = 0; i < ct::kOutputs; ++i) {
-    rms[ct::kOutputNames[static_cast<std::size_t>(i)]] =
-        m.rms_output_error[static_cast<std::size_t>(i)];
-  }
-  const nlohmann::ordered_json j = {
-      {"mode", sm::to_string(options.mode)},
-      {"completed", m.completed},
-      {"diverged", m.diverged},
-      {"divergence", m.divergence},
-      {"flight_time", m.flight_time},
-      {"plan_time", plan.smoother->total_time()},
-      {"cosine_support", options.cosine_support},
-      {"max_load_factor", m.max_load_factor},
-      {"max_load_factor_goal", m.max_load_factor_goal},
-      {"time_above_n_max", m.time_above_n_max},
-      {"rms_position_error", m.rms_position_error},
-      {"max_position_error", m.max_position_error},
-      {"rms_output_error", rms},
-      {"cost", m.cost},
-      {"feedback", o.feedback},
-      {"rms_estimate_position_error", fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
 
@@ -254,7 +251,8 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--estimator-config", o->estimator_config, "Estimator configuration (YAML)");
   fly->add_option("--settle-time", o->settle_time,
                   "Seconds flown in trim hold before the plan (default 10 with the estimator)");
-  fly->add_option("--trace", o->trace, "Write the flight's samples (CSV, every control period)");
+  fly->add_option("--run-dir", o->run_dir,
+                  "Write the flight here: flight.csv (every control period) and run.json");
   fly->add_option("--cosine-support", o->cosine_support,
                   "Support of (70)-(71) [s], or 'largest' (the shortest trim hold)");
   fly->add_option("--compensator", o->compensator,
