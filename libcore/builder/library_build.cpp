@@ -150,7 +150,7 @@ primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& p
 library::MotionLibrary assemble_library(const LibraryDefinition& def,
                                         const std::string& vehicle_name,
                                         std::vector<library::Trim> trims,
-                                        std::vector<SolvedManeuver> maneuvers) {
+                                        const std::vector<SolvedManeuver>& maneuvers) {
   library::MotionLibrary lib;
   lib.library_id = def.library_id;
   lib.vehicle_name = vehicle_name;

@@ -196,11 +196,11 @@ GainSchedule load_gain_schedule(const std::string& path) {
     g.iterations = static_cast<int>(number(f, trims[i], w, "iterations"));
     g.cost = number(f, trims[i], w, "cost");
     g.lqr_cost = number(f, trims[i], w, "lqr_cost");
-    const std::array<double, kControls* kOutputs> k =
-        numbers<kControls * kOutputs>(f, trims[i], w, "k");
+    constexpr std::size_t kEntries = std::size_t{kControls} * std::size_t{kOutputs};
+    const std::array<double, kEntries> k = numbers<kEntries>(f, trims[i], w, "k");
     for (int r = 0; r < kControls; ++r) {
       for (int col = 0; col < kOutputs; ++col)
-        g.k(r, col) = k[static_cast<std::size_t>(r * kOutputs + col)];
+        g.k(r, col) = k[static_cast<std::size_t>(r) * kOutputs + static_cast<std::size_t>(col)];
     }
     s.gains.push_back(g);
   }

@@ -19,7 +19,7 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(m);
   if (!lu.isInvertible()) return {};
   const Eigen::VectorXd x = lu.solve(-Eigen::Map<const Eigen::VectorXd>(q.data(), n2));
-  const Eigen::MatrixXd xm = Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
+  Eigen::MatrixXd xm = Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
   if (q.isApprox(q.transpose(), 0.0)) return 0.5 * (xm + xm.transpose());
   return xm;
 }

@@ -15,6 +15,7 @@
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
 #include "flight/flight_csv.hpp"
+#include "flight/gain_tuning.hpp"
 #include "flight_json.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
@@ -47,6 +48,7 @@ struct ControllerOptions {
   std::string run_dir;
   std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
+  int flights = 40;                 // tune: closed-loop flights allowed
 };
 
 vehicle::VehicleParams load_vehicle(const std::string& path) {
@@ -125,13 +127,30 @@ void write_text(const std::string& path, const std::string& text) {
   if (!f) throw CliError(path + ": cannot write");
 }
 
-void run_fly(const ControllerOptions& o) {
-  const vehicle::VehicleParams params = load_vehicle(o.vehicle);
-  const library::MotionLibrary lib = load_library(o.library);
+// Everything a flight needs, from the command's options: vehicle, library, gains, plan, sim,
+// controller and flight options. Not copied or moved: the plan refers to the library.
+struct FlightSetup {
+  vehicle::VehicleParams params;
+  library::MotionLibrary lib;
   ct::GainSchedule gains;
+  sm::PlanOptions options;
+  sm::SizedPlan plan;
+  sim::SimConfig sim_config;
+  ct::ControllerConfig controller;
+  flight::FlightOptions flight;
+};
+
+std::unique_ptr<FlightSetup> setup_flight(const ControllerOptions& o) {
+  auto owned = std::make_unique<FlightSetup>();
+  FlightSetup& f = *owned;
+  f.params = load_vehicle(o.vehicle);
+  f.lib = load_library(o.library);
+  ct::GainSchedule& gains = f.gains;
+  const library::MotionLibrary& lib = f.lib;
+  const vehicle::VehicleParams& params = f.params;
   try {
     gains =
-        o.gains.empty() ? ct::design_gain_schedule(params, lib) : ct::load_gain_schedule(o.gains);
+        o.gains.empty() ? ct::design_gain_schedule(params, f.lib) : ct::load_gain_schedule(o.gains);
     ct::check_gains_match(gains, lib);
   } catch (const ct::GainScheduleError& e) {
     throw CliError(e.what());
@@ -151,7 +170,8 @@ void run_fly(const ControllerOptions& o) {
   } catch (const sm::MissionFileError& e) {
     throw CliError(e.what());
   }
-  sm::PlanOptions options = file.options;
+  sm::PlanOptions& options = f.options;
+  options = file.options;
   if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
   if (o.cosine_support == "largest") {
     // The instant sequence's shortest hold: the paper's largest support (4.48 s there).
@@ -168,9 +188,9 @@ void run_fly(const ControllerOptions& o) {
                      o.cosine_support + "'");
     }
   }
-  const sm::SizedPlan plan = sm::plan_sized(lib, file.mission(), options);
-  if (!plan.ok()) throw CliError(std::string("plan rejected: ") + plan.status.reason.data());
-  sim::SimConfig sim_config;
+  f.plan = sm::plan_sized(lib, file.mission(), options);
+  if (!f.plan.ok()) throw CliError(std::string("plan rejected: ") + f.plan.status.reason.data());
+  sim::SimConfig& sim_config = f.sim_config;
   try {
     sim_config = sim::load_sim_config(o.sim_config);
   } catch (const sim::SimConfigError& e) {
@@ -180,11 +200,11 @@ void run_fly(const ControllerOptions& o) {
     sim_config.turbulence.enabled = false;
     sim_config.wind_ned.setZero();
   }
-  ct::ControllerConfig cc;
+  ct::ControllerConfig& cc = f.controller;
   cc.scheduling = o.scheduling == "interpolated" ? ct::GainScheduling::kInterpolated
                                                  : ct::GainScheduling::kArrivalTrim;
   cc.compensator = !o.no_compensator;
-  flight::FlightOptions fo;
+  flight::FlightOptions& fo = f.flight;
   fo.use_estimator = o.feedback == "estimate";
   fo.settle_time = o.settle_time >= 0.0 ? o.settle_time : (fo.use_estimator ? 10.0 : 0.0);
   if (!o.estimator_config.empty()) {
@@ -194,9 +214,18 @@ void run_fly(const ControllerOptions& o) {
       throw CliError(e.what());
     }
   }
+  return owned;
+}
+
+void run_fly(const ControllerOptions& o) {
+  const std::unique_ptr<FlightSetup> setup = setup_flight(o);
+  const FlightSetup& f = *setup;
+  const sm::SizedPlan& plan = f.plan;
+  const sm::PlanOptions& options = f.options;
+  const flight::FlightOptions& fo = f.flight;
   const flight::FlightResult r =
-      flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
-                       plan.smoother->primitives(), fo);
+      flight::fly_plan(f.params, f.lib, f.gains, f.sim_config, f.controller,
+                       plan.smoother->samples(), plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
   RunDescription run;
   run.plan = sm::to_string(options.mode);
@@ -214,6 +243,49 @@ void run_fly(const ControllerOptions& o) {
     std::filesystem::create_directories(o.run_dir);
     write_text(o.run_dir + "/flight.csv", flight::write_flight_csv(r.samples));
     write_text(o.run_dir + "/run.json", j.dump(1) + "\n");
+  }
+  std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
+}
+
+// The weights of (63) tuned on the compatibilized plan of the mission (gain_tuning.hpp), then the
+// gains designed with them written to --out.
+void run_tune(const ControllerOptions& o) {
+  ControllerOptions compatibilized = o;
+  compatibilized.mode = "compatibilized";
+  const std::unique_ptr<FlightSetup> setup = setup_flight(compatibilized);
+  const FlightSetup& f = *setup;
+  flight::TuningOptions options;
+  options.max_flights = o.flights;
+  options.flight = f.flight;
+  const flight::TuningResult t = flight::tune_weights(
+      f.params, f.lib, f.gains.design, f.gains.compensator, f.sim_config, f.controller,
+      f.plan.smoother->samples(), f.plan.smoother->primitives(), options);
+  ct::GainDesignOptions design = f.gains.design;
+  design.weights = t.weights;
+  const ct::GainSchedule tuned =
+      ct::design_gain_schedule(f.params, f.lib, design, f.gains.compensator);
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  for (const flight::TuningTrial& trial : t.trials) {
+    trials.push_back({{"log10_multipliers", trial.log_multiplier}, {"objective", trial.objective}});
+  }
+  const nlohmann::ordered_json j = {{"flights", t.flights},
+                                    {"converged", t.converged},
+                                    {"groups", flight::kTuningGroupNames},
+                                    {"w_y_before", f.gains.design.weights.w_y},
+                                    {"w_y_after", t.weights.w_y},
+                                    {"w_u", t.weights.w_u},
+                                    {"objective_before", t.objective_before},
+                                    {"objective_after", t.objective_after},
+                                    {"before", metrics_json(t.before, f.flight.use_estimator)},
+                                    {"after", metrics_json(t.after, f.flight.use_estimator)},
+                                    {"trims_with_gains", tuned.converged()},
+                                    {"trials", trials}};
+  if (!o.out.empty()) {
+    try {
+      ct::save_gain_schedule(tuned, o.out);
+    } catch (const ct::GainScheduleError& e) {
+      throw CliError(e.what());
+    }
   }
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
@@ -260,6 +332,19 @@ void add_controller_command(CLI::App& app) {
       ->delimiter(',')
       ->expected(11);
   fly->callback([o] { run_fly(*o); });
+
+  auto* tune = controller->add_subcommand(
+      "tune", "Tune W_y of (63) on the mission's compatibilized plan (Nelder-Mead, in-process)");
+  common(tune);
+  tune->add_option("--gains", o->gains, "Starting gains file (default: the built-in weights)");
+  tune->add_option("--mission", o->mission, "Mission file (YAML)")->required();
+  tune->add_option("--sim-config", o->sim_config, "Simulator configuration")->capture_default_str();
+  tune->add_flag("--quiet", o->quiet_sim, "Tune without turbulence or wind");
+  tune->add_option("--feedback", o->feedback, "truth | estimate")
+      ->check(CLI::IsMember({"truth", "estimate"}));
+  tune->add_option("--flights", o->flights, "Closed-loop flights allowed")->capture_default_str();
+  tune->add_option("--out", o->out, "Write the tuned gains file here");
+  tune->callback([o] { run_tune(*o); });
 }
 
 }  // namespace helix::cli
