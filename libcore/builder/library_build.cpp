@@ -150,7 +150,9 @@ primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& p
 library::MotionLibrary assemble_library(const LibraryDefinition& def,
                                         const std::string& vehicle_name,
                                         std::vector<library::Trim> trims,
-                                        const std::vector<SolvedManeuver>& maneuvers) {
+                                        // By value: its maneuvers are moved into the library.
+                                        // NOLINTNEXTLINE(performance-unnecessary-value-param)
+                                        std::vector<SolvedManeuver> maneuvers) {
   library::MotionLibrary lib;
   lib.library_id = def.library_id;
   lib.vehicle_name = vehicle_name;

@@ -42,6 +42,6 @@ struct SolvedManeuver {
 library::MotionLibrary assemble_library(const LibraryDefinition& def,
                                         const std::string& vehicle_name,
                                         std::vector<library::Trim> trims,
-                                        const std::vector<SolvedManeuver>& maneuvers);
+                                        std::vector<SolvedManeuver> maneuvers);
 
 }  // namespace helix::builder

@@ -49,6 +49,7 @@ struct ControllerOptions {
   std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
   int flights = 40;                 // tune: closed-loop flights allowed
+  std::string design_from;          // gains: a gains file whose design options are reused
 };
 
 vehicle::VehicleParams load_vehicle(const std::string& path) {
@@ -76,7 +77,18 @@ double max_real(const std::vector<std::complex<double>>& l) {
 void run_gains(const ControllerOptions& o) {
   const vehicle::VehicleParams params = load_vehicle(o.vehicle);
   const library::MotionLibrary lib = load_library(o.library);
-  const ct::GainSchedule s = ct::design_gain_schedule(params, lib);
+  ct::GainDesignOptions design;
+  ct::CompensatorGains compensator;
+  if (!o.design_from.empty()) {
+    try {
+      const ct::GainSchedule from = ct::load_gain_schedule(o.design_from);
+      design = from.design;
+      compensator = from.compensator;
+    } catch (const ct::GainScheduleError& e) {
+      throw CliError(e.what());
+    }
+  }
+  const ct::GainSchedule s = ct::design_gain_schedule(params, lib, design, compensator);
   if (o.json) {
     nlohmann::ordered_json trims = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < s.gains.size(); ++i) {
@@ -305,6 +317,9 @@ void add_controller_command(CLI::App& app) {
   auto* gains = controller->add_subcommand("gains", "LQR output gains of every trim (eq 66)");
   common(gains);
   gains->add_option("--out", o->out, "Write the gains file here");
+  gains->add_option("--design-from", o->design_from,
+                    "Take the weights, design model and compensator of this gains file (e.g. "
+                    "tuned for another revision of the library)");
   gains->callback([o] { run_gains(*o); });
   auto* fly = controller->add_subcommand(
       "fly", "Fly a mission's plan in-process: sim + controller on the truth, lock-step");
