@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Runs clang-tidy (.clang-tidy at the root) on every project source file in libcore/ and
 # services/ with the compile commands of the build made by deploy/setup.sh; fails on any
-# warning. ctest runs it as `clang_tidy`. Usage: deploy/check-tidy.sh [BUILD_DIR] [FILE...]
+# warning. ctest runs it as `clang_tidy` (exit 77, a skip, when clang-tidy is not installed).
+# Usage: deploy/check-tidy.sh [--analyzer] [BUILD_DIR] [FILE...]
+#   --analyzer  also the clang static analyser (clang-analyzer-*; slow, not in CI)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+EXTRA=()
+if [ "${1:-}" = "--analyzer" ]; then
+  EXTRA=(--checks='clang-analyzer-*')
+  shift
+fi
 BUILD="${1:-${HELIX_BUILD_DIR:-$ROOT/build}}"
 shift || true
-command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (deploy/setup.sh installs it)"; exit 1; }
+command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (deploy/setup.sh installs it)"; exit 77; }
 [ -f "$BUILD/compile_commands.json" ] || { echo "$BUILD/compile_commands.json: missing (configure first)"; exit 1; }
 cd "$ROOT"
 if [ "$#" -gt 0 ]; then
@@ -18,10 +25,10 @@ fi
 LOG="$(mktemp)"
 trap 'rm -f "$LOG"' EXIT
 # One clang-tidy per file, as many at a time as there are cores; warnings are errors.
-printf '%s\n' "${FILES[@]}" | xargs -P "$(nproc)" -I{} \
-  clang-tidy -p "$BUILD" --quiet --warnings-as-errors='*' {} >"$LOG" 2>&1 || {
+if ! printf '%s\n' "${FILES[@]}" | xargs -P "$(nproc)" -I{} \
+  clang-tidy -p "$BUILD" --quiet --warnings-as-errors='*' "${EXTRA[@]}" {} >"$LOG" 2>&1; then
   grep -E "(warning|error):" "$LOG" | sort -u
   echo "clang_tidy: warnings in the files above"
   exit 1
-}
+fi
 echo "clang_tidy: ${#FILES[@]} files clean"

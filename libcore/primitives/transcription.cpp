@@ -224,8 +224,8 @@ bool MidpointPathConstraint::Evaluate(double const* const* parameters, double* r
   const StateVec dxc_ddt = (f0 - f1) / (8.0 * n_);
   const Eigen::Matrix<double, 1, kNz> rows[2] = {o.d_load_factor / kPathUnit,
                                                  o.d_power_ratio / kPathUnit};
-  for (int i = 0; i < 2; ++i) {
-    const Eigen::Matrix<double, 1, kNz>& d = rows[i];
+  for (std::ptrdiff_t i = 0; i < 2; ++i) {
+    const Eigen::Matrix<double, 1, kNz>& d = rows[static_cast<std::size_t>(i)];
     if (jacobians[0] != nullptr) {
       Eigen::Map<Eigen::Matrix<double, 1, kNz>>(jacobians[0] + i * kNz) =
           (d * dxc_dx0).cwiseProduct(s_.x.transpose());

@@ -92,9 +92,9 @@ struct SquareTrimResidual {
 
 // (25): the 12 equalities, scaled as (24).
 struct EqualityResidual {
-  const vehicle::VehicleParams* params;
+  const vehicle::VehicleParams* params = nullptr;
   vehicle::Environment env;
-  double altitude;
+  double altitude = 0.0;
   Target target;
   template <class T>
   bool operator()(const T* z, T* r) const {
@@ -105,9 +105,9 @@ struct EqualityResidual {
 
 // (25f) g <= 0: load factor, power, flapping (scaled to O(1) near the limit).
 struct EnvelopeResidual {
-  const vehicle::VehicleParams* params;
+  const vehicle::VehicleParams* params = nullptr;
   vehicle::Environment env;
-  double altitude;
+  double altitude = 0.0;
   Target target;
   EnvelopeLimits limits;
   template <class T>
@@ -125,10 +125,10 @@ struct EnvelopeResidual {
 
 // The objective of (25) as a residual: r = P_req / P_avail (minimising r^2 = minimising P > 0).
 struct PowerResidual {
-  const vehicle::VehicleParams* params;
+  const vehicle::VehicleParams* params = nullptr;
   vehicle::Environment env;
-  double altitude;
-  double weight;
+  double altitude = 0.0;
+  double weight = 0.0;
   template <class T>
   bool operator()(const T* z, T* r) const {
     const TrimPoint<T> p = point_of(z, altitude);
@@ -185,7 +185,7 @@ ceres::Solver::Options dense_options(int max_iterations) {
 }
 
 struct SquareSolve {
-  Unknowns z;
+  Unknowns z{};
   double residual = INFINITY;
   int iterations = 0;
 };
@@ -336,7 +336,7 @@ std::vector<TrimSolution> solve_trim_sweep(const vehicle::VehicleParams& params,
 
 TrimSolution solve_min_power_trim(const vehicle::VehicleParams& params, const TrimRequest& request,
                                   const TrimSolverOptions& options) {
-  const TrimSolution square = solve_trim(params, request, options);
+  TrimSolution square = solve_trim(params, request, options);
   if (square.status == TrimStatus::kInvalidRequest || square.status == TrimStatus::kNotConverged)
     return square;
   Unknowns z = unknowns_of(square.trim);

@@ -19,9 +19,9 @@ namespace helix::primitives {
 namespace {
 
 struct Rhs {
-  const vehicle::VehicleParams* params;
+  const vehicle::VehicleParams* params = nullptr;
   vehicle::Environment env;
-  const Grid* grid;
+  const Grid* grid = nullptr;
 };
 
 int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {

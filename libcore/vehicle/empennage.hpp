@@ -14,7 +14,7 @@ template <class T>
 struct SurfaceLoads {
   kinematics::Vec3<T> force_body;
   kinematics::Vec3<T> moment_body;  // about the CG
-  T angle;                          // rad, local incidence (tailplane) or side-slip (fin)
+  T angle{};                        // rad, local incidence (tailplane) or side-slip (fin)
 };
 
 // Fraction of the tailplane inside the skewed main-rotor wake: the wake behind a hub at depth h
@@ -44,7 +44,7 @@ SurfaceLoads<T> tailplane_loads(const SurfaceParams& p, const T& density,
   out.angle = T(p.incidence);
   const kinematics::Vec3<T> r = p.position_body.template cast<T>();
   const kinematics::Vec3<T> v = v_body + omega_body.cross(r);
-  const T u = v.x();
+  const T& u = v.x();
   const T w = v.z() - w_down;
   const T v2 = u * u + w * w;
   if (value_of(v2) < 1e-8) return out;
@@ -71,8 +71,8 @@ SurfaceLoads<T> fin_loads(const SurfaceParams& p, const T& density,
   out.angle = T(p.incidence);
   const kinematics::Vec3<T> r = p.position_body.template cast<T>();
   const kinematics::Vec3<T> v = v_body + omega_body.cross(r);
-  const T u = v.x();
-  const T s = v.y();
+  const T& u = v.x();
+  const T& s = v.y();
   const T v2 = u * u + s * s;
   if (value_of(v2) < 1e-8) return out;
   out.angle = atan2(s, u) + T(p.incidence);

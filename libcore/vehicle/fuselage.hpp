@@ -14,8 +14,8 @@ template <class T>
 struct FuselageLoads {
   kinematics::Vec3<T> force_body;
   kinematics::Vec3<T> moment_body;  // about the CG
-  T incidence;                      // rad, atan2(w, u) at the aerodynamic centre
-  T sideslip;                       // rad, atan2(v, sqrt(u^2 + w^2))
+  T incidence{};                    // rad, atan2(w, u) at the aerodynamic centre
+  T sideslip{};                     // rad, atan2(v, sqrt(u^2 + w^2))
 };
 
 inline constexpr double kMinAirspeedSq = 1e-8;  // (m/s)^2: below it the airframe loads vanish

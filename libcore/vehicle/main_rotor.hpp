@@ -17,13 +17,13 @@ template <class T>
 struct MainRotorLoads {
   kinematics::Vec3<T> force_body;   // N, at the hub
   kinematics::Vec3<T> moment_body;  // N m, about the CG
-  T thrust;                         // N, along -z hub
-  T ct;                             // thrust coefficient
-  T lambda0;                        // uniform induced inflow ratio, positive down
-  T mu_x, mu_y, mu_z;               // hub-axis velocity ratios (mu_z positive down the shaft)
-  T beta0, beta1c, beta1s;          // rad: coning, longitudinal (fwd +), lateral (left +) tilt
-  T torque;                         // N m, aerodynamic torque on the rotor
-  T power;                          // W
+  T thrust{};                       // N, along -z hub
+  T ct{};                           // thrust coefficient
+  T lambda0{};                      // uniform induced inflow ratio, positive down
+  T mu_x{}, mu_y{}, mu_z{};         // hub-axis velocity ratios (mu_z positive down the shaft)
+  T beta0{}, beta1c{}, beta1s{};    // rad: coning, longitudinal (fwd +), lateral (left +) tilt
+  T torque{};                       // N m, aerodynamic torque on the rotor
+  T power{};                        // W
 };
 
 // v_body, omega_body: air-relative velocity of the CG and angular velocity, body axes.
@@ -41,10 +41,10 @@ MainRotorLoads<T> main_rotor_loads(const MainRotorParams& p, const T& density,
   const kinematics::Vec3<T> v_hub = v_body + omega_body.cross(r_hub);
   // Body -> hub: x_h = (c, 0, s), y_h = y, z_h = (-s, 0, c) (shaft tilted forward).
   const T vx = T(cs) * v_hub.x() + T(ss) * v_hub.z();
-  const T vy = v_hub.y();
+  const T& vy = v_hub.y();
   const T vz = T(-ss) * v_hub.x() + T(cs) * v_hub.z();
   const T wx = T(cs) * omega_body.x() + T(ss) * omega_body.z();
-  const T wy = omega_body.y();
+  const T& wy = omega_body.y();
   const T wz = T(-ss) * omega_body.x() + T(cs) * omega_body.z();
 
   // The rotor turns at Omega about -z_hub relative to the airframe: a body rate wz about z_hub

@@ -56,20 +56,20 @@ struct Environment {
 
 template <class T>
 struct Outputs {
-  T load_factor;      // |aerodynamic + propulsive force| / (m g)
-  T power_required;   // W at the engines: (main + tail rotor shaft power) / (1 - losses)
-  T power_available;  // W: all engines at max continuous power, sigma^x lapse
-  T density;          // kg/m^3
-  T thrust_mr, thrust_tr;
-  T ct_mr;
-  T beta0, beta1c, beta1s;  // rad: coning, longitudinal (fwd +), lateral (left +) disc tilt
-  T lambda0_mr, lambda0_tr;
-  T advance_ratio;  // |in-plane hub velocity| / (Omega R)
-  T torque_mr, torque_tr;
-  T power_mr, power_tr;   // W, rotor shaft powers
-  T sideslip, incidence;  // rad, fuselage
-  T tailplane_incidence, fin_sideslip;
-  T downwash_tailplane;                  // m/s
+  T load_factor{};      // |aerodynamic + propulsive force| / (m g)
+  T power_required{};   // W at the engines: (main + tail rotor shaft power) / (1 - losses)
+  T power_available{};  // W: all engines at max continuous power, sigma^x lapse
+  T density{};          // kg/m^3
+  T thrust_mr{}, thrust_tr{};
+  T ct_mr{};
+  T beta0{}, beta1c{}, beta1s{};  // rad: coning, longitudinal (fwd +), lateral (left +) disc tilt
+  T lambda0_mr{}, lambda0_tr{};
+  T advance_ratio{};  // |in-plane hub velocity| / (Omega R)
+  T torque_mr{}, torque_tr{};
+  T power_mr{}, power_tr{};   // W, rotor shaft powers
+  T sideslip{}, incidence{};  // rad, fuselage
+  T tailplane_incidence{}, fin_sideslip{};
+  T downwash_tailplane{};                // m/s
   kinematics::Vec3<T> force_aero_body;   // N, sum of all aero + propulsive loads
   kinematics::Vec3<T> moment_aero_body;  // N m, about the CG
 };

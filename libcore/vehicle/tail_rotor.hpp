@@ -14,12 +14,12 @@ template <class T>
 struct TailRotorLoads {
   kinematics::Vec3<T> force_body;
   kinematics::Vec3<T> moment_body;  // about the CG
-  T thrust;                         // N, along (0, cos cant, -sin cant)
-  T ct;
-  T lambda0;
-  T beta0;
-  T torque;  // N m
-  T power;   // W
+  T thrust{};                       // N, along (0, cos cant, -sin cant)
+  T ct{};
+  T lambda0{};
+  T beta0{};
+  T torque{};  // N m
+  T power{};   // W
 };
 
 template <class T>
