@@ -146,6 +146,7 @@ bool TrackingController::estimate_usable(const VehicleEstimate& e, double now) {
   }
   last_estimate_ = e;
   have_estimate_ = true;
+  out_.load_factor = e.load_factor;
   return true;
 }
 
@@ -229,7 +230,7 @@ ControlStatus TrackingController::request_manual(const vehicle::Controls<double>
 
 ControlStatus TrackingController::request_trim_hold(std::uint32_t trim_id) {
   ControlStatus s;
-  if (!have_estimate_) {
+  if (!estimate_usable_) {
     fail(s, ControlError::kNoEstimate, "trim hold needs a valid estimate first");
     return s;
   }
@@ -250,7 +251,7 @@ ControlStatus TrackingController::request_trim_hold(std::uint32_t trim_id) {
 
 ControlStatus TrackingController::request_tracking() {
   ControlStatus s;
-  if (!have_estimate_) {
+  if (!estimate_usable_) {
     fail(s, ControlError::kNoEstimate, "tracking needs a valid estimate first");
     return s;
   }
@@ -265,6 +266,46 @@ ControlStatus TrackingController::request_tracking() {
   out_.chi_integral = 0.0;
   out_.compensator = {};
   out_.status = {};
+  return s;
+}
+
+ControlStatus TrackingController::request_failsafe(std::uint32_t trim_id) {
+  ControlStatus s;
+  if (trim_id != library::kNoId) {
+    const library::Trim* t = library_->find_trim(trim_id);
+    if (t == nullptr || gain_index(t->id) < 0) {
+      fail(s, ControlError::kNoGain, "trim %u: not in the library or without a stabilising gain",
+           trim_id);
+      return s;
+    }
+  }
+  enter_failsafe(ControlError::kNone, "requested");
+  if (trim_id != library::kNoId) hold_trim_ = library_->find_trim(trim_id);
+  if (hold_trim_ == nullptr) {
+    mode_ = ControlMode::kIdle;
+    out_.status = {};
+    fail(s, ControlError::kNoGain, "no level trim with a stabilising gain to hold");
+    return s;
+  }
+  out_.trajectory_complete = false;
+  return s;
+}
+
+ControlStatus TrackingController::request(const ModeRequest& r) {
+  switch (r.mode) {
+    case ControlMode::kIdle:
+      return request_idle();
+    case ControlMode::kManual:
+      return request_manual(r.manual);
+    case ControlMode::kTrimHold:
+      return request_trim_hold(r.trim_id);
+    case ControlMode::kTracking:
+      return request_tracking();
+    case ControlMode::kFailsafe:
+      return request_failsafe(r.trim_id);
+  }
+  ControlStatus s;
+  fail(s, ControlError::kBadRequest, "unknown mode %d", static_cast<int>(r.mode));
   return s;
 }
 
@@ -399,6 +440,7 @@ void TrackingController::resync() {
 const ControlOutput& TrackingController::update(const VehicleEstimate& estimate, double now) {
   out_.limited = false;
   const bool usable = estimate_usable(estimate, now) && now >= last_time_;
+  estimate_usable_ = usable;
   last_time_ = std::max(last_time_, now);
   const VehicleEstimate& e = last_estimate_;
   switch (mode_) {

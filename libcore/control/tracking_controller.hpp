@@ -50,7 +50,8 @@ struct VehicleEstimate {
   smoother::Vec3d v_ned = smoother::Vec3d::Zero();       // inertial
   smoother::Vec3d omega_body = smoother::Vec3d::Zero();  // rad/s
   kinematics::Euler321<double> attitude;
-  bool valid = false;  // the estimator's status is usable (OK or DEGRADED)
+  double load_factor = 1.0;  // estimated n: reported in ControlOutput, not used by the law
+  bool valid = false;        // the estimator's status is usable (OK or DEGRADED)
 };
 
 enum class ControlError : std::uint8_t {
@@ -89,12 +90,22 @@ struct ControlOutput {
   double goal_t = 0.0;
   int primitive_index = -1;
   std::uint32_t gain_trim_id = library::kNoId;
+  double load_factor = 1.0;  // of the last usable estimate
   double load_factor_goal = 1.0;
   bool trajectory_complete = false;
   smoother::Vec3d drift_integral = smoother::Vec3d::Zero();  // m s, body frame
   double chi_integral = 0.0;                                 // rad s
   bool limited = false;  // a position or rate limit shaped the command this period
   ControlStatus status;  // why the last failsafe / refusal happened
+};
+
+// A mode request (the contract's ControlModeRequest) in libcore terms: the mode wanted, the trim
+// of TRIM_HOLD and FAILSAFE (kNoId: the controller's default, the level trim nearest the current
+// speed) and the controls of MANUAL.
+struct ModeRequest {
+  ControlMode mode = ControlMode::kIdle;
+  std::uint32_t trim_id = library::kNoId;
+  vehicle::Controls<double> manual;
 };
 
 class TrackingController {
@@ -112,13 +123,18 @@ class TrackingController {
                          std::span<const smoother::PlannedPrimitive> primitives);
   bool has_plan() const { return n_samples_ >= 2; }
 
-  // Mode requests (the contract's ControlModeRequest). Need a valid estimate (the last update's);
-  // TRACKING needs a plan; TRIM_HOLD a trim with gains (kNoId: the level trim nearest the
-  // current speed). FAILSAFE is left only by such a request.
+  // Mode requests (the contract's ControlModeRequest). TRIM_HOLD and TRACKING need a valid
+  // estimate (the last update's); TRACKING needs a plan; TRIM_HOLD a trim with gains (kNoId: the
+  // level trim nearest the current speed). FAILSAFE is left only by such a request; asking for
+  // it holds `trim_id` (kNoId: as the automatic failsafe) with its LQR while the estimate is
+  // usable, else the trim's controls.
   ControlStatus request_idle();
   ControlStatus request_manual(const vehicle::Controls<double>& controls);
   ControlStatus request_trim_hold(std::uint32_t trim_id);
   ControlStatus request_tracking();
+  ControlStatus request_failsafe(std::uint32_t trim_id);
+  // Dispatches `r` to the request of its mode.
+  ControlStatus request(const ModeRequest& r);
 
   // One control period at time `now` with the latest estimate. No allocation, no exception.
   const ControlOutput& update(const VehicleEstimate& estimate, double now);
@@ -169,6 +185,7 @@ class TrackingController {
   vehicle::Controls<double> manual_;
   VehicleEstimate last_estimate_;
   bool have_estimate_ = false;
+  bool estimate_usable_ = false;  // the last update's estimate was usable
   double last_time_ = -1e300;
   std::size_t cursor_ = 0;
   bool resync_ = false;
