@@ -18,3 +18,8 @@ target_link_libraries(helix_vehicle_convert PUBLIC helix_convert helix_sim PRIVA
 add_library(helix_estimate_convert STATIC estimate_convert.cpp)
 target_link_libraries(helix_estimate_convert PUBLIC helix_vehicle_convert helix_estimator
   PRIVATE helix_warnings)
+
+# helix_control_convert: the state fed back, mode requests, actuator commands and tracking status
+# (control.idl) <-> libcore/control.
+add_library(helix_control_convert STATIC control_convert.cpp)
+target_link_libraries(helix_control_convert PUBLIC helix_convert helix_control PRIVATE helix_warnings)

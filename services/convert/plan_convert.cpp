@@ -1,6 +1,8 @@
 #include "plan_convert.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "common_convert.hpp"
 
@@ -177,6 +179,72 @@ helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother
     out.samples().push_back(to_idl(g));
   }
   out.max_load_factor(s.max_load_factor());
+  return out;
+}
+
+TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
+                            const library::MotionLibrary& library) {
+  const auto bad = [](const std::string& what) {
+    throw std::invalid_argument("planned trajectory: " + what);
+  };
+  if (plan.schema_version() != helix::SCHEMA_VERSION) {
+    bad("schema_version " + std::to_string(plan.schema_version()) + ", expected " +
+        std::to_string(helix::SCHEMA_VERSION));
+  }
+  if (plan.status() != helix::PLAN_STATUS_ACCEPTED) bad("not ACCEPTED (" + plan.reason() + ")");
+  if (plan.library_id().to_string() != library.library_id ||
+      plan.library_revision() != library.revision) {
+    bad("of library " + plan.library_id().to_string() + " revision " +
+        std::to_string(plan.library_revision()) + ", not of " + library.library_id + " revision " +
+        std::to_string(library.revision));
+  }
+  TrackablePlan out;
+  out.primitives.reserve(plan.primitives().size());
+  for (std::size_t i = 0; i < plan.primitives().size(); ++i) {
+    const helix::PlannedPrimitive& p = plan.primitives()[i];
+    smoother::PlannedPrimitive q;
+    q.id = p.primitive_id();
+    if (p.primitive_kind() == helix::PRIMITIVE_KIND_TRIM) {
+      q.kind = smoother::PrimitiveKind::kTrim;
+      q.trim = library.find_trim(q.id);
+      if (q.trim == nullptr)
+        bad("primitives[" + std::to_string(i) + "]: unknown trim " + std::to_string(q.id));
+    } else {
+      q.kind = smoother::PrimitiveKind::kManeuver;
+      q.maneuver = library.find_maneuver(q.id);
+      if (q.maneuver == nullptr) {
+        bad("primitives[" + std::to_string(i) + "]: unknown maneuver " + std::to_string(q.id));
+      }
+    }
+    q.start_time = p.start_time();
+    q.duration = p.duration();
+    q.r_ned_entry = from_idl(p.entry_r_ned());
+    q.chi_entry = p.entry_chi();
+    q.r_ned_exit = from_idl(p.exit_r_ned());
+    q.chi_exit = p.exit_chi();
+    q.waypoint = static_cast<int>(p.waypoint_index());
+    out.primitives.push_back(q);
+  }
+  out.samples.reserve(plan.samples().size());
+  for (std::size_t i = 0; i < plan.samples().size(); ++i) {
+    const helix::GoalSample& g = plan.samples()[i];
+    if (g.primitive_index() >= out.primitives.size()) {
+      bad("samples[" + std::to_string(i) + "]: primitive_index " +
+          std::to_string(g.primitive_index()) + " beyond the " +
+          std::to_string(out.primitives.size()) + " primitives");
+    }
+    smoother::GoalSample s;
+    s.t = g.t();
+    s.r_ned = from_idl(g.r_ned());
+    s.v_ned = from_idl(g.v_ned());
+    s.v_body = from_idl(g.v_body());
+    s.omega_body = from_idl(g.omega_body());
+    s.attitude = from_idl(g.attitude());
+    s.controls = from_idl(g.controls());
+    s.load_factor = g.load_factor();
+    s.primitive = static_cast<int>(g.primitive_index());
+    out.samples.push_back(s);
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "planning.h"
 #include "smoother/smoother.hpp"
@@ -21,5 +22,17 @@ helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& request,
 // A rejection that the smoother never saw (no library yet, wrong schema version, ...).
 helix::PlannedTrajectory rejection(const helix::PathRequest& request, const std::string& reason,
                                    const helix::Time& stamp);
+
+// A plan as the tracking controller takes it (TrackingController::set_plan): the goal samples and
+// the primitives they index, each primitive resolved in `library` (trim / maneuver pointer). The
+// primitive's role is not in the contract (only its note) and stays kCoast. Throws
+// std::invalid_argument naming the field when the plan is not ACCEPTED, of another library or
+// revision, or names a primitive the library lacks: a bad plan never reaches the controller.
+struct TrackablePlan {
+  std::vector<smoother::GoalSample> samples;
+  std::vector<smoother::PlannedPrimitive> primitives;
+};
+TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
+                            const library::MotionLibrary& library);
 
 }  // namespace helix::convert

@@ -8,8 +8,10 @@ add_executable(helix_test_convert
   mission_convert_test.cpp
   plan_convert_test.cpp
   vehicle_convert_test.cpp
-  sim_convert_test.cpp)
+  sim_convert_test.cpp
+  control_convert_test.cpp)
 target_link_libraries(helix_test_convert PRIVATE helix_plan_convert helix_vehicle_convert
+  helix_control_convert
   GTest::gtest_main helix_warnings)
 target_compile_definitions(helix_test_convert PRIVATE
   HELIX_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/deploy/missions")

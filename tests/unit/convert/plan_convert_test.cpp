@@ -213,5 +213,68 @@ TEST(PlanConvert, RejectionsCarryTheReason) {
   EXPECT_EQ(from_idl_time(never.stamp()), 5.0);
 }
 
+// The plan the controller tracks, back from the IDL: every sample and primitive equal to the
+// smoother's own, the primitives resolved in the library; refused when not ACCEPTED, of another
+// library revision, or naming a primitive or index the library / plan lacks.
+TEST(PlanConvert, TheTrackedPlanComesBackBitForBit) {
+  Planned p;
+  plan(p, mission("reference.yaml"));
+  const TrackablePlan t = plan_from_idl(p.plan, kinematic());
+  const auto samples = p.smoother.samples();
+  const auto primitives = p.smoother.primitives();
+  ASSERT_EQ(t.samples.size(), samples.size());
+  ASSERT_EQ(t.primitives.size(), primitives.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const sm::GoalSample& a = samples[i];
+    const sm::GoalSample& b = t.samples[i];
+    EXPECT_EQ(b.t, a.t);
+    expect_same(b.r_ned, a.r_ned, "r_ned");
+    expect_same(b.v_ned, a.v_ned, "v_ned");
+    expect_same(b.v_body, a.v_body, "v_body");
+    expect_same(b.omega_body, a.omega_body, "omega_body");
+    expect_same(b.attitude, a.attitude, "attitude");
+    expect_same(b.controls, a.controls, "controls");
+    EXPECT_EQ(b.load_factor, a.load_factor);
+    EXPECT_EQ(b.primitive, a.primitive);
+  }
+  for (std::size_t k = 0; k < primitives.size(); ++k) {
+    const sm::PlannedPrimitive& a = primitives[k];
+    const sm::PlannedPrimitive& b = t.primitives[k];
+    EXPECT_EQ(b.kind, a.kind);
+    EXPECT_EQ(b.id, a.id);
+    EXPECT_EQ(b.trim, a.trim);
+    EXPECT_EQ(b.maneuver, a.maneuver);
+    EXPECT_EQ(b.start_time, a.start_time);
+    EXPECT_EQ(b.duration, a.duration);
+    expect_same(b.r_ned_entry, a.r_ned_entry, "r_ned_entry");
+    expect_same(b.r_ned_exit, a.r_ned_exit, "r_ned_exit");
+    EXPECT_EQ(b.chi_entry, a.chi_entry);
+    EXPECT_EQ(b.chi_exit, a.chi_exit);
+    EXPECT_EQ(b.waypoint, std::max(a.waypoint, 0));
+  }
+
+  const auto refused = [](const helix::PlannedTrajectory& plan, const library::MotionLibrary& lib,
+                          const std::string& names) {
+    try {
+      plan_from_idl(plan, lib);
+      ADD_FAILURE() << "accepted a plan that should name " << names;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();
+    }
+  };
+  library::MotionLibrary newer = kinematic();
+  newer.revision = 18;
+  refused(p.plan, newer, "revision 17");
+  helix::PlannedTrajectory bad = p.plan;
+  bad.samples().back().primitive_index(static_cast<std::uint32_t>(primitives.size()));
+  refused(bad, kinematic(), "primitive_index");
+  bad = p.plan;
+  bad.primitives()[0].primitive_id(999999);
+  refused(bad, kinematic(), "999999");
+  bad = p.plan;
+  bad.status(helix::PLAN_STATUS_REJECTED);
+  refused(bad, kinematic(), "not ACCEPTED");
+}
+
 }  // namespace
 }  // namespace helix::convert::test
