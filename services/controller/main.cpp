@@ -1,0 +1,347 @@
+// helix-controller: the tracking controller of section IV-B on the control contract
+// (idl/control.idl, docs/control.md). Takes the motion library (durable; the controller is built
+// once per revision, with gains that must match it), the vehicle's ACCEPTED planned trajectory
+// (durable), the state fed back (helix/state_estimate, or the truth helix/vehicle_state) and mode
+// requests; publishes helix/actuator_command, helix/tracking_status and its health.
+// Lock-step (a SimClock with lock_step): step k answered exactly once, with the state of step k,
+// or after --lockstep-wait without it (then the stale state trips the failsafe and the simulator
+// keeps stepping); free-running: one command per control period (50 Hz).
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common_convert.hpp"
+#include "control/gain_schedule.hpp"
+#include "control/lock_step.hpp"
+#include "control/tracking_controller.hpp"
+#include "controlPubSubTypes.h"
+#include "control_convert.hpp"
+#include "helix_dds/cli_options.hpp"
+#include "helix_dds/endpoints.hpp"
+#include "helix_dds/health_reporter.hpp"
+#include "helix_dds/shutdown.hpp"
+#include "helix_dds/wall_clock.hpp"
+#include "libraryPubSubTypes.h"
+#include "library_convert.hpp"
+#include "plan_convert.hpp"
+#include "planningPubSubTypes.h"
+#include "simPubSubTypes.h"
+#include "vehicle/vehicle_file.hpp"
+#include "vehiclePubSubTypes.h"
+
+namespace {
+
+namespace hd = helix::dds;
+namespace hc = helix::convert;
+namespace ctl = helix::control;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  hd::DdsCliOptions dds;
+  std::string vehicle_id = "lynx-1";
+  std::string gains;
+  std::string vehicle = HELIX_CONTROLLER_DEFAULT_VEHICLE;
+  std::string state_source = "estimate";
+  double lockstep_wait = 0.1;  // wall s to wait for the state of step k after SimClock k
+};
+
+double wall() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+class ControllerService {
+ public:
+  ControllerService(const Options& o, helix::vehicle::VehicleParams params, ctl::GainSchedule gains)
+      : o_(o),
+        params_(std::move(params)),
+        gains_(std::move(gains)),
+        schedule_(o.lockstep_wait),
+        participant_(hd::participant_options(o.dds, "helix-controller/" + o.vehicle_id)),
+        health_(participant_, "helix-controller/" + o.vehicle_id, o.vehicle_id),
+        library_reader_(participant_, helix::TOPIC_MOTION_LIBRARY),
+        plan_reader_(participant_, helix::TOPIC_PLANNED_TRAJECTORY),
+        request_reader_(participant_, helix::TOPIC_CONTROL_MODE_REQUEST),
+        clock_reader_(participant_, helix::TOPIC_SIM_CLOCK),
+        command_writer_(participant_, helix::TOPIC_ACTUATOR_COMMAND),
+        status_writer_(participant_, helix::TOPIC_TRACKING_STATUS) {
+    if (o.state_source == "truth") {
+      truth_reader_.emplace(participant_, helix::TOPIC_VEHICLE_STATE);
+    } else {
+      estimate_reader_.emplace(participant_, helix::TOPIC_STATE_ESTIMATE);
+    }
+    ctx_.vehicle_id = o.vehicle_id;
+  }
+
+  int run() {
+    health_.set_state(helix::HEALTH_STATE_STARTING, "waiting for the motion library");
+    std::cout << "helix-controller for '" << o_.vehicle_id << "' on domain "
+              << participant_.domain_id() << ": gains of library '" << gains_.library_id
+              << "' revision " << gains_.library_revision << ", state from " << o_.state_source
+              << std::endl;
+    auto next_tick = Clock::now();
+    while (!hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
+      poll(std::chrono::milliseconds(1));
+      if (lock_step_) {
+        const ctl::LockStepSchedule::Due due = schedule_.due(wall());
+        if (due.due && controller_) {
+          answer(due.step, due.time);
+          schedule_.answered(due.step);
+        }
+      } else if (controller_ && Clock::now() >= next_tick) {
+        answer(0, now());
+        next_tick +=
+            std::chrono::microseconds(static_cast<long>(controller_->config().period * 1e6));
+        next_tick = std::max(next_tick, Clock::now() - std::chrono::milliseconds(100));
+      }
+      report();
+    }
+    std::cout << "stopping after " << sequence_ << " commands" << std::endl;
+    return 0;
+  }
+
+ private:
+  // Blocks up to `timeout` on the state topic, then drains every topic.
+  void poll(std::chrono::milliseconds timeout) {
+    if (estimate_reader_) {
+      helix::StateEstimate e;
+      if (estimate_reader_->take(e, timeout)) on_state(e, hc::to_control(e));
+      while (estimate_reader_->take(e)) on_state(e, hc::to_control(e));
+    } else {
+      helix::VehicleState s;
+      if (truth_reader_->take(s, timeout)) on_state(s, hc::to_control(s));
+      while (truth_reader_->take(s)) on_state(s, hc::to_control(s));
+    }
+    helix::SimClock clock;
+    while (clock_reader_.take(clock)) on_clock(clock);
+    helix::MotionLibrary library;
+    while (library_reader_.take(library)) adopt(library);
+    helix::PlannedTrajectory plan;
+    while (plan_reader_.take(plan)) {
+      if (plan.vehicle_id().to_string() != o_.vehicle_id) continue;
+      if (plan.status() != helix::PLAN_STATUS_ACCEPTED) {
+        std::cout << "plan " << plan.request_id() << " not ACCEPTED: ignored" << std::endl;
+        continue;
+      }
+      plan_ = plan;
+      take_plan();
+    }
+    helix::ControlModeRequest request;
+    while (request_reader_.take(request)) {
+      if (request.vehicle_id().to_string() == o_.vehicle_id) on_request(request);
+    }
+  }
+
+  template <class Sample>
+  void on_state(const Sample& s, const ctl::VehicleEstimate& e) {
+    if (s.vehicle_id().to_string() != o_.vehicle_id ||
+        s.schema_version() != helix::SCHEMA_VERSION) {
+      return;
+    }
+    state_ = e;
+    schedule_.on_state(s.sim_step());
+  }
+
+  void on_clock(const helix::SimClock& c) {
+    if (c.schema_version() != helix::SCHEMA_VERSION) return;
+    if (c.run_id().to_string() != run_id_) {
+      if (!run_id_.empty()) {
+        std::cout << "new run '" << c.run_id().to_string() << "': controller reset" << std::endl;
+        schedule_.reset();
+        build();
+      }
+      run_id_ = c.run_id().to_string();
+    }
+    lock_step_ = c.lock_step();
+    clock_time_ = hc::from_idl_time(c.stamp());
+    clock_arrived_ = Clock::now();
+    have_clock_ = true;
+    if (lock_step_ && c.state() == helix::SIM_RUN_STATE_RUNNING) {
+      schedule_.on_clock(c.step(), clock_time_, wall());
+    }
+  }
+
+  // The stamps' time base: sim time in simulation, UTC otherwise (as helix-estimator).
+  double now() const {
+    if (!have_clock_) return hc::from_idl_time(hd::wall_clock_now());
+    return clock_time_ + std::chrono::duration<double>(Clock::now() - clock_arrived_).count();
+  }
+
+  // A library (or revision): the controller is rebuilt for it, if the gains were made for it.
+  void adopt(const helix::MotionLibrary& sample) {
+    try {
+      auto library = std::make_unique<helix::library::MotionLibrary>(hc::from_idl(sample));
+      if (library_ && library->library_id == library_->library_id &&
+          library->revision == library_->revision) {
+        return;
+      }
+      ctl::check_gains_match(gains_, *library);
+      library_ = std::move(library);
+      library_error_.clear();
+      build();
+      std::cout << "using library '" << library_->library_id << "' revision " << library_->revision
+                << std::endl;
+    } catch (const std::exception& e) {
+      library_error_ = std::string("motion library refused: ") + e.what();
+      std::cout << library_error_ << std::endl;
+    }
+  }
+
+  void build() {
+    if (!library_) return;
+    controller_ = std::make_unique<ctl::TrackingController>(params_, *library_, gains_,
+                                                            ctl::ControllerConfig{});
+    ctx_.trajectory_request_id = helix::NO_ID;
+    take_plan();
+  }
+
+  // The stored plan to the controller, when it is of the current library revision.
+  void take_plan() {
+    if (!controller_ || !plan_) return;
+    try {
+      const hc::TrackablePlan p = hc::plan_from_idl(*plan_, *library_);
+      const ctl::ControlStatus s = controller_->set_plan(p.samples, p.primitives);
+      if (!s.ok()) throw std::invalid_argument(s.reason.data());
+      ctx_.trajectory_request_id = plan_->request_id();
+      plan_error_.clear();
+      std::cout << "plan " << plan_->request_id() << ": " << p.samples.size() << " samples, "
+                << p.primitives.size() << " primitives" << std::endl;
+    } catch (const std::exception& e) {
+      plan_error_ = "plan " + std::to_string(plan_->request_id()) + " refused: " + e.what();
+      std::cout << plan_error_ << std::endl;
+    }
+  }
+
+  // Applied or refused, the request's id is echoed in the status; a refusal's reason goes to the
+  // health topic at once ("request N (MODE) refused: ...").
+  void on_request(const helix::ControlModeRequest& r) {
+    std::string refused;
+    try {
+      const ctl::ModeRequest m = hc::from_idl(r);
+      if (!controller_) {
+        refused = library_error_.empty() ? "no motion library yet" : library_error_;
+      } else if (m.mode == ctl::ControlMode::kTracking &&
+                 r.trajectory_request_id() != helix::NO_ID &&
+                 r.trajectory_request_id() != ctx_.trajectory_request_id) {
+        refused = "plan " + std::to_string(r.trajectory_request_id()) + " is not the plan held";
+      } else if (const ctl::ControlStatus s = controller_->request(m); !s.ok()) {
+        refused = s.reason.data();
+      }
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+    ctx_.mode_request_id = r.request_id();
+    request_error_.clear();
+    if (!refused.empty()) {
+      request_error_ = "request " + std::to_string(r.request_id()) + " refused: " + refused;
+      health_.set_state(helix::HEALTH_STATE_DEGRADED, request_error_);
+    }
+    std::cout << "request " << r.request_id() << " from '" << r.requester().to_string()
+              << "': " << (refused.empty() ? "applied" : request_error_) << std::endl;
+    if (controller_) publish_status(controller_->output());
+  }
+
+  void answer(std::uint64_t step, double t) {
+    const ctl::ControlOutput& out = controller_->update(state_, t);
+    ctx_.stamp = t;
+    ctx_.sim_step = step;
+    ctx_.estimate_stamp = state_.t;
+    hc::to_idl(out, ctx_, sequence_++, command_);
+    command_writer_.write(command_);
+    publish_status(out);
+  }
+
+  void publish_status(const ctl::ControlOutput& out) {
+    hc::to_idl(out, ctx_, status_);
+    status_writer_.write(status_);
+  }
+
+  // ERROR in failsafe or with gains that do not fit the library; DEGRADED while a request or a
+  // plan was refused or nothing can be flown yet; OK otherwise.
+  void report() {
+    helix::HealthState state = helix::HEALTH_STATE_OK;
+    std::string reason;
+    if (!controller_) {
+      state = library_error_.empty() ? helix::HEALTH_STATE_STARTING : helix::HEALTH_STATE_ERROR;
+      reason = library_error_.empty() ? "waiting for the motion library" : library_error_;
+    } else if (controller_->mode() == ctl::ControlMode::kFailsafe) {
+      state = helix::HEALTH_STATE_ERROR;
+      reason = std::string("FAILSAFE: ") + controller_->output().status.reason.data();
+    } else if (!request_error_.empty() || !plan_error_.empty()) {
+      state = helix::HEALTH_STATE_DEGRADED;
+      reason = !request_error_.empty() ? request_error_ : plan_error_;
+    }
+    if (health_.update(state, reason)) {
+      std::cout << "health " << static_cast<int>(state) << ": " << reason << std::endl;
+    }
+  }
+
+  Options o_;
+  helix::vehicle::VehicleParams params_;
+  ctl::GainSchedule gains_;
+  ctl::LockStepSchedule schedule_;
+  hd::Participant participant_;
+  hd::HealthReporter health_;
+  hd::Reader<helix::MotionLibraryPubSubType> library_reader_;
+  hd::Reader<helix::PlannedTrajectoryPubSubType> plan_reader_;
+  hd::Reader<helix::ControlModeRequestPubSubType> request_reader_;
+  hd::Reader<helix::SimClockPubSubType> clock_reader_;
+  std::optional<hd::Reader<helix::StateEstimatePubSubType>> estimate_reader_;
+  std::optional<hd::Reader<helix::VehicleStatePubSubType>> truth_reader_;
+  hd::Writer<helix::ActuatorCommandPubSubType> command_writer_;
+  hd::Writer<helix::TrackingStatusPubSubType> status_writer_;
+  std::unique_ptr<helix::library::MotionLibrary> library_;
+  std::unique_ptr<ctl::TrackingController> controller_;
+  std::optional<helix::PlannedTrajectory> plan_;
+  ctl::VehicleEstimate state_;
+  hc::ControlContext ctx_;
+  helix::ActuatorCommand command_;
+  helix::TrackingStatus status_;
+  std::string library_error_, plan_error_, request_error_, run_id_;
+  bool lock_step_ = false, have_clock_ = false;
+  double clock_time_ = 0.0;
+  Clock::time_point clock_arrived_{};
+  std::uint64_t sequence_ = 0;
+};
+
+int run_service(int argc, char** argv) {
+  hd::block_shutdown_signals();
+  CLI::App app{"helix-controller: the tracking controller (section IV-B) of one vehicle"};
+  Options o;
+  hd::add_dds_options(app, o.dds);
+  app.add_option("--vehicle-id", o.vehicle_id, "Vehicle controlled")->capture_default_str();
+  app.add_option("--gains", o.gains, "Gains file of the library (helix controller gains --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--vehicle", o.vehicle, "Vehicle data file (YAML)")->capture_default_str();
+  app.add_option("--state-source", o.state_source,
+                 "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
+      ->check(CLI::IsMember({"estimate", "truth"}))
+      ->capture_default_str();
+  app.add_option("--lockstep-wait", o.lockstep_wait,
+                 "Lock-step: wall seconds to wait for the state of step k after SimClock k")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+    hc::check_bounded(o.vehicle_id, "--vehicle-id");
+    ControllerService service(o, helix::vehicle::load_vehicle_file(o.vehicle),
+                              ctl::load_gain_schedule(o.gains));
+    return service.run();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "helix-controller: " << e.what() << std::endl;
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_service(argc, argv);
+  } catch (...) {
+    return 1;
+  }
+}
