@@ -9,7 +9,8 @@ add_executable(helix
   library_remote_command.cpp
   plan_command.cpp
   controller_command.cpp
-  estimator_command.cpp)
+  estimator_command.cpp
+  control_command.cpp)
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library
   helix_library_runner helix_convert helix_smoother helix_primitives helix_flight helix_evaluation
