@@ -95,8 +95,12 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
         status.mode_request_id() != r.request_id()) {
       continue;
     }
-    if (status.control_mode() == wanted) {
+    if (status.control_mode() == wanted ||
+        (wanted == helix::CONTROL_MODE_TRACKING && status.trajectory_complete() &&
+         status.control_mode() == helix::CONTROL_MODE_TRIM_HOLD)) {
       std::cout << "request " << r.request_id() << ": mode " << mode_name(status.control_mode())
+                << (wanted != status.control_mode() ? " (plan complete: the arrival trim held)"
+                                                    : "")
                 << '\n';
       return;
     }

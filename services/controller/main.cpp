@@ -45,7 +45,9 @@ struct Options {
   std::string gains;
   std::string vehicle = HELIX_CONTROLLER_DEFAULT_VEHICLE;
   std::string state_source = "estimate";
-  double lockstep_wait = 0.1;  // wall s to wait for the state of step k after SimClock k
+  bool lock_step = false;       // answer SimClock steps (the lock-step protocol), never free-run
+  double lockstep_wait = 0.1;   // wall s to wait for the state of step k after SimClock k
+  std::string engage = "none";  // mode entered unattended once possible: none|trim_hold|tracking
 };
 
 double wall() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
@@ -82,7 +84,7 @@ class ControllerService {
     auto next_tick = Clock::now();
     while (!hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
       poll(std::chrono::milliseconds(1));
-      if (lock_step_) {
+      if (o_.lock_step) {
         const ctl::LockStepSchedule::Due due = schedule_.due(wall());
         if (due.due && controller_) {
           answer(due.step, due.time);
@@ -152,11 +154,16 @@ class ControllerService {
       }
       run_id_ = c.run_id().to_string();
     }
-    lock_step_ = c.lock_step();
+    if (c.lock_step() != o_.lock_step && !warned_) {
+      std::cout << "warning: the simulator runs " << (c.lock_step() ? "lock-step" : "free")
+                << ", the controller " << (o_.lock_step ? "lock-step" : "free (50 Hz)")
+                << ": start it with" << (o_.lock_step ? "out" : "") << " --lock-step" << std::endl;
+      warned_ = true;
+    }
     clock_time_ = hc::from_idl_time(c.stamp());
     clock_arrived_ = Clock::now();
     have_clock_ = true;
-    if (lock_step_ && c.state() == helix::SIM_RUN_STATE_RUNNING) {
+    if (o_.lock_step && c.state() == helix::SIM_RUN_STATE_RUNNING) {
       schedule_.on_clock(c.step(), clock_time_, wall());
     }
   }
@@ -191,6 +198,7 @@ class ControllerService {
     if (!library_) return;
     controller_ = std::make_unique<ctl::TrackingController>(params_, *library_, gains_,
                                                             ctl::ControllerConfig{});
+    engaged_ = o_.engage == "none";
     ctx_.trajectory_request_id = helix::NO_ID;
     take_plan();
   }
@@ -242,6 +250,7 @@ class ControllerService {
   }
 
   void answer(std::uint64_t step, double t) {
+    if (!engaged_) engage(t);
     const ctl::ControlOutput& out = controller_->update(state_, t);
     ctx_.stamp = t;
     ctx_.sim_step = step;
@@ -249,6 +258,19 @@ class ControllerService {
     hc::to_idl(out, ctx_, sequence_++, command_);
     command_writer_.write(command_);
     publish_status(out);
+  }
+
+  // --engage: the mode asked for, once, as soon as the controller accepts it (the last period's
+  // estimate usable, for tracking a plan too).
+  void engage(double t) {
+    if (controller_->mode() != ctl::ControlMode::kIdle) return;
+    const bool track = o_.engage == "tracking";
+    if (track && !controller_->has_plan()) return;
+    const ctl::ControlStatus s =
+        track ? controller_->request_tracking() : controller_->request_trim_hold(helix::NO_ID);
+    if (!s.ok()) return;
+    engaged_ = true;
+    std::cout << "engaged " << o_.engage << " at t = " << t << " s" << std::endl;
   }
 
   void publish_status(const ctl::ControlOutput& out) {
@@ -298,7 +320,7 @@ class ControllerService {
   helix::ActuatorCommand command_;
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
-  bool lock_step_ = false, have_clock_ = false;
+  bool have_clock_ = false, warned_ = false, engaged_ = true;
   double clock_time_ = 0.0;
   Clock::time_point clock_arrived_{};
   std::uint64_t sequence_ = 0;
@@ -317,6 +339,12 @@ int run_service(int argc, char** argv) {
   app.add_option("--state-source", o.state_source,
                  "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
       ->check(CLI::IsMember({"estimate", "truth"}))
+      ->capture_default_str();
+  app.add_flag("--lock-step", o.lock_step,
+               "Answer each SimClock step once (idl/control.idl), with the state of that step");
+  app.add_option("--engage", o.engage,
+                 "Mode to enter unattended once possible (none | trim_hold | tracking)")
+      ->check(CLI::IsMember({"none", "trim_hold", "tracking"}))
       ->capture_default_str();
   app.add_option("--lockstep-wait", o.lockstep_wait,
                  "Lock-step: wall seconds to wait for the state of step k after SimClock k")

@@ -114,7 +114,7 @@ class SimService {
                       "' with sim_step = " + std::to_string(k) + " within " +
                       seconds_text(options_.lockstep_timeout) + " s");
         }
-        command = *answer;
+        command = applied(*answer, command);
       } else {
         std::this_thread::sleep_until(
             start + std::chrono::duration_cast<Clock::duration>(
@@ -122,7 +122,7 @@ class SimService {
         helix::ActuatorCommand c;
         while (command_reader_.take(c)) {
           if (accept(c)) {
-            command = hc::from_idl(c.controls());
+            command = applied(c, command);
           }
         }
       }
@@ -147,14 +147,21 @@ class SimService {
            clock_writer_.wait_for_matched(1, timeout);
   }
 
+  // The controls a command asks for: an IDLE controller commands nothing (the contract: the
+  // vehicle holds its last controls), so `held` stays.
+  static helix::vehicle::Controls<double> applied(const helix::ActuatorCommand& c,
+                                                  const helix::vehicle::Controls<double>& held) {
+    return c.control_mode() == helix::CONTROL_MODE_IDLE ? held : hc::from_idl(c.controls());
+  }
+
   // The command answering step k; older ones are discarded. Empty on timeout or shutdown.
-  std::optional<helix::vehicle::Controls<double>> wait_command(std::uint64_t k) {
+  std::optional<helix::ActuatorCommand> wait_command(std::uint64_t k) {
     const auto deadline = Clock::now() + to_ms(options_.lockstep_timeout);
     helix::ActuatorCommand c;
     while (Clock::now() < deadline) {
       if (command_reader_.take(c, std::chrono::milliseconds(100))) {
         if (accept(c) && c.sim_step() == k) {
-          return hc::from_idl(c.controls());
+          return c;
         }
       } else if (hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
         stopping_ = true;

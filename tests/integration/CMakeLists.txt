@@ -69,3 +69,25 @@ target_compile_definitions(helix_test_estimator_service PRIVATE
 add_dependencies(helix_test_estimator_service helix-sim helix-estimator helix_estimator_probe)
 gtest_discover_tests(helix_test_estimator_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
   LABELS integration)
+
+# helix-controller flying a plan with the whole loop as separate processes (domain 170).
+add_executable(helix_controller_probe controller_probe.cpp)
+target_link_libraries(helix_controller_probe PRIVATE helix_dds helix_warnings)
+
+add_executable(helix_test_controller_service controller_service_test.cpp)
+target_link_libraries(helix_test_controller_service PRIVATE helix_test_support GTest::gtest_main
+  helix_warnings)
+target_compile_definitions(helix_test_controller_service PRIVATE
+  HELIX_CLI_PATH="$<TARGET_FILE:helix>"
+  HELIX_LIBRARY_SERVER_PATH="$<TARGET_FILE:helix-library-server>"
+  HELIX_SMOOTHER_PATH="$<TARGET_FILE:helix-smoother>"
+  HELIX_SIM_PATH="$<TARGET_FILE:helix-sim>"
+  HELIX_ESTIMATOR_PATH="$<TARGET_FILE:helix-estimator>"
+  HELIX_CONTROLLER_PATH="$<TARGET_FILE:helix-controller>"
+  HELIX_PATH_CLIENT_PATH="$<TARGET_FILE:helix_path_client>"
+  HELIX_CONTROLLER_PROBE_PATH="$<TARGET_FILE:helix_controller_probe>"
+  HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(helix_test_controller_service helix helix-library-server helix-smoother helix-sim
+  helix-estimator helix-controller helix_path_client helix_controller_probe)
+gtest_discover_tests(helix_test_controller_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180
+  LABELS integration)
