@@ -44,3 +44,20 @@ target_compile_definitions(helix_bench_estimator_service PRIVATE
   HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}"
   HELIX_ESTIMATOR_PATH="$<TARGET_FILE:helix-estimator>")
 add_dependencies(helix_bench_estimator_service helix-estimator)
+
+add_executable(helix_bench_control control_bench.cpp)
+target_include_directories(helix_bench_control PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+  ${PROJECT_SOURCE_DIR}/tests/unit/control)
+target_link_libraries(helix_bench_control PRIVATE helix_control helix_primitives helix_sim
+  helix_allocation_counter benchmark::benchmark_main helix_warnings)
+target_compile_definitions(helix_bench_control PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}")
+
+add_executable(helix_bench_controller_service controller_service_bench.cpp)
+target_include_directories(helix_bench_controller_service PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/unit/control)
+target_link_libraries(helix_bench_controller_service PRIVATE helix_test_support
+  helix_control_convert helix_primitives helix_sim helix_dds helix_warnings)
+target_compile_definitions(helix_bench_controller_service PRIVATE
+  HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}"
+  HELIX_CONTROLLER_PATH="$<TARGET_FILE:helix-controller>")
+add_dependencies(helix_bench_controller_service helix-controller)
