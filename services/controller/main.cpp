@@ -105,12 +105,13 @@ class ControllerService {
  private:
   // Blocks up to `timeout` on the state topic, then drains every topic.
   void poll(std::chrono::milliseconds timeout) {
+    // The samples are members: their sequences keep their storage from one take to the next.
     if (estimate_reader_) {
-      helix::StateEstimate e;
+      helix::StateEstimate& e = estimate_sample_;
       if (estimate_reader_->take(e, timeout)) on_state(e, hc::to_control(e));
       while (estimate_reader_->take(e)) on_state(e, hc::to_control(e));
     } else {
-      helix::VehicleState s;
+      helix::VehicleState& s = truth_sample_;
       if (truth_reader_->take(s, timeout)) on_state(s, hc::to_control(s));
       while (truth_reader_->take(s)) on_state(s, hc::to_control(s));
     }
@@ -317,6 +318,8 @@ class ControllerService {
   std::optional<helix::PlannedTrajectory> plan_;
   ctl::VehicleEstimate state_;
   hc::ControlContext ctx_;
+  helix::StateEstimate estimate_sample_;
+  helix::VehicleState truth_sample_;
   helix::ActuatorCommand command_;
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
