@@ -38,13 +38,7 @@ int main(int argc, char** argv) {
   const std::size_t steps = argc > 1 ? std::stoul(argv[1]) : 3000;
   const int domain = 171;
   const auto env = isolated_dds_env(domain);
-  for (const auto& [key, value] : env) {
-    if (value.empty()) {
-      unsetenv(key.c_str());
-    } else {
-      setenv(key.c_str(), value.c_str(), 1);
-    }
-  }
+  helix::test::adopt_env(env);
   const auto& lib = helix::control::test::trims();
   const std::string gains = (std::filesystem::temp_directory_path() /
                              ("helix-controller-bench-" + std::to_string(getpid()) + ".gains.yaml"))

@@ -29,13 +29,7 @@ int main(int argc, char** argv) {
   const std::size_t samples = argc > 1 ? std::stoul(argv[1]) : 3000;
   const int domain = 161;
   const auto env = isolated_dds_env(domain);
-  for (const auto& [key, value] : env) {
-    if (value.empty()) {
-      unsetenv(key.c_str());
-    } else {
-      setenv(key.c_str(), value.c_str(), 1);
-    }
-  }
+  helix::test::adopt_env(env);
   const helix::estimator::test::Recording flight = helix::estimator::test::record_flight(
       helix::sim::SimConfig{}, helix::estimator::EstimatorConfig{},
       helix::evaluation::manoeuvring_scenario(), samples * 0.02 + 1.0);

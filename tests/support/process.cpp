@@ -118,4 +118,14 @@ std::map<std::string, std::string> isolated_dds_env(int domain_id) {
           {"FASTRTPS_DEFAULT_PROFILES_FILE", ""}};
 }
 
+void adopt_env(const std::map<std::string, std::string>& env) {
+  for (const auto& [key, value] : env) {
+    if (value.empty()) {
+      unsetenv(key.c_str());
+    } else {
+      setenv(key.c_str(), value.c_str(), 1);
+    }
+  }
+}
+
 }  // namespace helix::test

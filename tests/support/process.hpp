@@ -38,4 +38,8 @@ class Process {
 // discovery server (platform trap 7).
 std::map<std::string, std::string> isolated_dds_env(int domain_id);
 
+// Applies `env` to this process (an empty value unsets the variable), so that its own DDS
+// participants join the same isolated domain as the processes it starts.
+void adopt_env(const std::map<std::string, std::string>& env);
+
 }  // namespace helix::test
