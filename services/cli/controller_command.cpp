@@ -2,6 +2,7 @@
 // with their report and gains file, and the closed loop of section IV-B flown in-process on a
 // mission (libcore sim + controller, lock-step, no DDS) with the figures of section IV-C.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -12,8 +13,10 @@
 #include "commands.hpp"
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
+#include "flight/flight_csv.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
+#include "smoother/baselines.hpp"
 #include "smoother/mission_file.hpp"
 #include "smoother/sized_plan.hpp"
 #include "vehicle/vehicle_file.hpp"
@@ -40,6 +43,7 @@ struct ControllerOptions {
   double settle_time = -1.0;  // < 0: 10 s with the estimator, 0 on the truth
   std::string estimator_config;
   std::string trace;
+  std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
 };
 
@@ -113,26 +117,6 @@ void run_gains(const ControllerOptions& o) {
   }
 }
 
-// One row per trace sample: t, r, r*, y, y*, n, n*, u, mode (SI, rad).
-void write_trace(const std::vector<flight::TraceSample>& trace, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw CliError(path + ": cannot open for writing");
-  f << "t,n,e,d,n_goal,e_goal,d_goal";
-  for (const char* name : ct::kOutputNames) f << ',' << name;
-  for (const char* name : ct::kOutputNames) f << ',' << name << "_goal";
-  f << ",load_factor,load_factor_goal,a1,b1,theta0_mr,theta0_tr,mode\n";
-  f << std::setprecision(10);
-  for (const flight::TraceSample& s : trace) {
-    f << s.t << ',' << s.r_ned.x() << ',' << s.r_ned.y() << ',' << s.r_ned.z() << ','
-      << s.r_goal.x() << ',' << s.r_goal.y() << ',' << s.r_goal.z();
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y(i);
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y_goal(i);
-    f << ',' << s.load_factor << ',' << s.load_factor_goal << ',' << s.controls.a1 << ','
-      << s.controls.b1 << ',' << s.controls.theta0_mr << ',' << s.controls.theta0_tr << ','
-      << ct::to_string(s.mode) << '\n';
-  }
-}
-
 void run_fly(const ControllerOptions& o) {
   const vehicle::VehicleParams params = load_vehicle(o.vehicle);
   const library::MotionLibrary lib = load_library(o.library);
@@ -161,6 +145,21 @@ void run_fly(const ControllerOptions& o) {
   }
   sm::PlanOptions options = file.options;
   if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
+  if (o.cosine_support == "largest") {
+    // The instant sequence's shortest hold: the paper's largest support (4.48 s there).
+    sm::PlanOptions instant = options;
+    instant.mode = sm::PlanningMode::kInstantSwitch;
+    const sm::SizedPlan p = sm::plan_sized(lib, file.mission(), instant);
+    if (!p.ok()) throw CliError(std::string("plan rejected: ") + p.status.reason.data());
+    options.cosine_support = sm::largest_cosine_support(p.smoother->primitives());
+  } else if (!o.cosine_support.empty()) {
+    char* end = nullptr;
+    options.cosine_support = std::strtod(o.cosine_support.c_str(), &end);
+    if (*end != '\0' || !(options.cosine_support > 0.0)) {
+      throw CliError("--cosine-support: expected a positive number of seconds or 'largest', got '" +
+                     o.cosine_support + "'");
+    }
+  }
   const sm::SizedPlan plan = sm::plan_sized(lib, file.mission(), options);
   if (!plan.ok()) throw CliError(std::string("plan rejected: ") + plan.status.reason.data());
   sim::SimConfig sim_config;
@@ -178,7 +177,6 @@ void run_fly(const ControllerOptions& o) {
                                                  : ct::GainScheduling::kArrivalTrim;
   cc.compensator = !o.no_compensator;
   flight::FlightOptions fo;
-  fo.trace_decimation = o.trace.empty() ? 0 : 5;
   fo.use_estimator = o.feedback == "estimate";
   fo.settle_time = o.settle_time >= 0.0 ? o.settle_time : (fo.use_estimator ? 10.0 : 0.0);
   if (!o.estimator_config.empty()) {
@@ -192,29 +190,34 @@ void run_fly(const ControllerOptions& o) {
       flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
                        plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
-  if (!o.trace.empty()) write_trace(r.trace, o.trace);
+  if (!o.trace.empty()) {
+    std::ofstream f(o.trace);
+    f << flight::write_flight_csv(r.samples);
+    if (!f) throw CliError(o.trace + ": cannot write the flight's trace");
+  }
   const flight::FlightMetrics& m = r.metrics;
   nlohmann::ordered_json rms = nlohmann::ordered_json::object();
   for (int i = 0; i < ct::kOutputs; ++i) {
     rms[ct::kOutputNames[static_cast<std::size_t>(i)]] =
         m.rms_output_error[static_cast<std::size_t>(i)];
   }
-  const nlohmann::ordered_json j = {{"mode", sm::to_string(options.mode)},
-                                    {"completed", m.completed},
-                                    {"diverged", m.diverged},
-                                    {"divergence", m.divergence},
-                                    {"flight_time", m.flight_time},
-                                    {"plan_time", plan.smoother->total_time()},
-                                    {"max_load_factor", m.max_load_factor},
-                                    {"max_load_factor_goal", m.max_load_factor_goal},
-                                    {"time_above_n_max", m.time_above_n_max},
-                                    {"rms_position_error", m.rms_position_error},
-                                    {"max_position_error", m.max_position_error},
-                                    {"rms_output_error", rms},
-                                    {"cost", m.cost},
-                                    {"feedback", o.feedback},
-                                    {"rms_estimate_position_error",
-                                     fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
+  const nlohmann::ordered_json j = {
+      {"mode", sm::to_string(options.mode)},
+      {"completed", m.completed},
+      {"diverged", m.diverged},
+      {"divergence", m.divergence},
+      {"flight_time", m.flight_time},
+      {"plan_time", plan.smoother->total_time()},
+      {"cosine_support", options.cosine_support},
+      {"max_load_factor", m.max_load_factor},
+      {"max_load_factor_goal", m.max_load_factor_goal},
+      {"time_above_n_max", m.time_above_n_max},
+      {"rms_position_error", m.rms_position_error},
+      {"max_position_error", m.max_position_error},
+      {"rms_output_error", rms},
+      {"cost", m.cost},
+      {"feedback", o.feedback},
+      {"rms_estimate_position_error", fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
 
@@ -251,7 +254,9 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--estimator-config", o->estimator_config, "Estimator configuration (YAML)");
   fly->add_option("--settle-time", o->settle_time,
                   "Seconds flown in trim hold before the plan (default 10 with the estimator)");
-  fly->add_option("--trace", o->trace, "Write the flight's trace (CSV, every 0.1 s) here");
+  fly->add_option("--trace", o->trace, "Write the flight's samples (CSV, every control period)");
+  fly->add_option("--cosine-support", o->cosine_support,
+                  "Support of (70)-(71) [s], or 'largest' (the shortest trim hold)");
   fly->add_option("--compensator", o->compensator,
                   "PI gains (67)-(68): kp along b1, b2, b3, heading, ki the same, kd b1, b2, b3")
       ->delimiter(',')

@@ -1,14 +1,17 @@
 // Library definitions and build tasks: parsing errors name the field, the rules give the
-// paper's maneuver set (counted independently), the fastest-turn search brackets the limit.
+// paper's maneuver set (counted independently), the fastest-turn search brackets the limit,
+// edits refuse a primitive that would make the library unsound.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "builder/library_build.hpp"
 #include "builder/library_definition.hpp"
+#include "builder/library_edit.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace hb = helix::builder;
@@ -42,7 +45,6 @@ std::vector<helix::library::Trim> trims_of(const hb::LibraryDefinition& def,
                         : spec.fastest_turn == hb::FastestTurn::kLeft ? -0.2
                                                                       : spec.condition.turn_rate;
     t.condition.turn_rate = rate;
-    t.turn_rate = rate;
     trims.push_back(t);
   }
   return trims;
@@ -158,8 +160,10 @@ TEST(FastestTurn, BracketsTheLoadFactorLimit) {
   const auto params = helix::vehicle::load_vehicle_file(def.vehicle_file);
   const auto fastest = hb::solve_trim_spec(params, def, 0);
   ASSERT_TRUE(fastest.ok()) << fastest.reason;
-  const double rate = fastest.trim.turn_rate;
+  const double rate = fastest.trim.turn_rate();
   EXPECT_GT(rate, 0.0);
+  // The trim's turn rate (its condition's) is the one it flies: (alpha omega_body).e3 (24d).
+  EXPECT_NEAR((fastest.trim.alpha() * fastest.trim.omega_body).z(), rate, 1e-9);
   EXPECT_LE(fastest.outputs.load_factor, 1.3 + 1e-9);
   // A coordinated turn at load factor n has bank acos(1/n): omega = g tan(bank) / V.
   const double kinematic = helix::vehicle::kStandardGravity * std::tan(std::acos(1.0 / 1.3)) / 20.0;
@@ -171,6 +175,47 @@ TEST(FastestTurn, BracketsTheLoadFactorLimit) {
   helix::primitives::TrimSolverOptions options;
   options.limits.n_max = 1.3;
   EXPECT_FALSE(helix::primitives::solve_trim(params, faster, options).ok());
+}
+
+// The library server's edits validate what they add: a solved primitive that would make the
+// library unsound (here a NaN power, a ΔR that is not a rotation) is refused with the
+// validation's reason, and the library is left exactly as it was.
+TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
+  using Status = hb::EditOutcome::Status;
+  helix::library::MotionLibrary lib;
+  lib.library_id = "edit";
+  helix::primitives::TrimSolution level;
+  level.status = helix::primitives::TrimStatus::kFeasible;
+  level.trim.condition.speed = 20.0;
+  level.trim.v_body = helix::library::Vec3d(20.0, 0.0, 0.0);
+  ASSERT_EQ(hb::add_trim(lib, level, "level_20").status, Status::kDone);
+  const helix::library::MotionLibrary before = lib;
+  const auto expect_refused = [&](const hb::EditOutcome& outcome, const std::string& reason) {
+    EXPECT_EQ(outcome.status, Status::kFailed);
+    EXPECT_NE(outcome.reason.find(reason), std::string::npos) << outcome.reason;
+    EXPECT_EQ(lib, before);
+  };
+
+  helix::primitives::TrimSolution nan_power = level;
+  nan_power.trim.power_required = std::numeric_limits<double>::quiet_NaN();
+  expect_refused(hb::add_trim(lib, nan_power, "broken"),
+                 "the solved trim would make the library invalid: trims[1] (id 2 \"broken\"): "
+                 "power_required is nan");
+
+  helix::primitives::ManeuverSolution hold;
+  hold.status = helix::primitives::ManeuverStatus::kConverged;
+  hold.maneuver.from_trim = 1;
+  hold.maneuver.to_trim = 1;
+  hold.maneuver.duration = 1.0;
+  hold.maneuver.verification.passed = true;
+  hold.maneuver.delta_rotation = 2.0 * helix::library::Mat3d::Identity();
+  expect_refused(hb::add_maneuver(lib, hold),
+                 "maneuvers[0] (id 1 \"level_20->level_20\"): delta_rotation is not a rotation");
+
+  hold.maneuver.delta_rotation = helix::library::Mat3d::Identity();
+  EXPECT_EQ(hb::add_maneuver(lib, hold).status, Status::kDone);
+  EXPECT_EQ(lib.revision, before.revision + 1);
+  EXPECT_EQ(lib.maneuvers.size(), 1u);
 }
 
 }  // namespace

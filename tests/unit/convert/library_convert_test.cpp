@@ -2,7 +2,9 @@
 // (distinct full-mantissa values); IDL -> libcore -> IDL gives back every field libcore keeps and
 // recomputes the derived ones: v_ned = alpha_T v_T (24c), checked against an independently
 // built rotation, the library's n_max (DEFAULT_N_MAX) and the schema version. A sample that
-// cannot be a library is refused with the field named.
+// cannot be a library (another schema version, or one library::validate_library finds unsound)
+// is refused with the record and the field named. The fixture is a sound library: magnitudes
+// positive, ΔR a rotation, sample times in order.
 #include "library_convert.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +25,7 @@ using test::expect_same;  // the field helpers of distinct.hpp, beside the overl
 
 vehicle::FlightCondition condition(Distinct& d) {
   vehicle::FlightCondition c;
-  c.speed = d.value();
+  c.speed = d.positive();
   c.climb_rate = d.value();
   c.turn_rate = d.value();
   c.altitude = d.value();
@@ -37,10 +39,10 @@ library::SolverReport report(Distinct& d, bool converged) {
   r.iterations = static_cast<int>(d.id());
   r.outer_iterations = static_cast<int>(d.id());
   r.grid_elements = static_cast<int>(d.id());
-  r.residual = d.value();
-  r.constraint_violation = d.value();
-  r.optimality = d.value();
-  r.solve_time = d.value();
+  r.residual = d.positive();
+  r.constraint_violation = d.positive();
+  r.optimality = d.positive();
+  r.solve_time = d.positive();
   return r;
 }
 
@@ -51,25 +53,23 @@ library::Trim trim(Distinct& d) {
   t.condition = condition(d);
   t.v_body = d.vec3();
   t.attitude = d.attitude();
-  const double turn_rate = d.value();
-  t.omega_body = t.alpha().transpose() * Vec3d(0.0, 0.0, turn_rate);  // (24d)
-  t.turn_rate = turn_rate;
+  t.omega_body = t.alpha().transpose() * Vec3d(0.0, 0.0, t.turn_rate());  // (24d)
   t.controls = d.controls();
   t.power_required = d.value();
-  t.load_factor = d.value();
+  t.load_factor = d.positive();
   t.report = report(d, true);
   return t;
 }
 
-library::ManeuverSample sample(Distinct& d) {
+library::ManeuverSample sample(Distinct& d, double t) {
   library::ManeuverSample s;
-  s.t = d.value();
+  s.t = t;
   s.r_local = d.vec3();
   s.v_body = d.vec3();
   s.omega_body = d.vec3();
   s.attitude = d.attitude();
   s.controls = d.controls();
-  s.load_factor = d.value();
+  s.load_factor = d.positive();
   return s;
 }
 
@@ -79,15 +79,15 @@ library::Maneuver maneuver(Distinct& d, std::uint32_t from, std::uint32_t to) {
   m.name = "maneuver-" + std::to_string(m.id);
   m.from_trim = from;
   m.to_trim = to;
-  m.duration = d.value();
+  m.duration = d.positive();
   m.delta_r_local = d.vec3();
-  m.delta_rotation = d.mat3();
+  m.delta_rotation = alpha_321(d.attitude());  // a rotation (28) of distinct entries
   m.delta_chi = d.value();
-  m.max_load_factor = d.value();
-  m.n_max = d.value();
+  m.max_load_factor = d.positive();
+  m.n_max = d.positive();
   m.report = report(d, false);
-  m.verification = {true, d.value(), d.value(), d.value(), d.value(), d.value()};
-  m.samples = {sample(d), sample(d), sample(d)};
+  m.verification = {true, d.positive(), d.positive(), d.positive(), d.positive(), d.positive()};
+  m.samples = {sample(d, 0.0), sample(d, m.duration / 3.0), sample(d, m.duration)};
   return m;
 }
 
@@ -126,7 +126,6 @@ void expect_same(const library::Trim& a, const library::Trim& b) {
   expect_same(a.omega_body, b.omega_body, "trim.omega_body");
   expect_same(a.attitude, b.attitude, "trim.attitude");
   expect_same(a.controls, b.controls, "trim.controls");
-  EXPECT_EQ(a.turn_rate, b.turn_rate);
   EXPECT_EQ(a.power_required, b.power_required);
   EXPECT_EQ(a.load_factor, b.load_factor);
   expect_same(a.report, b.report);
@@ -210,18 +209,39 @@ std::string refusal(const helix::MotionLibrary& sample) {
 
 TEST(LibraryConvert, UnusableSamplesAreRefusedNamingTheField) {
   const helix::MotionLibrary good = to_idl(distinct_library());
+  ASSERT_EQ(refusal(good), "");
+  const std::string invalid = "motion library sample: invalid library: ";
+  const auto expect_refused = [&](const helix::MotionLibrary& bad, const std::string& record,
+                                  const std::string& problem) {
+    const std::string why = refusal(bad);
+    EXPECT_EQ(why.rfind(invalid + record, 0), 0u) << why;
+    EXPECT_NE(why.find(problem), std::string::npos) << why;
+  };
   helix::MotionLibrary old = good;
   old.schema_version(helix::SCHEMA_VERSION - 1);
   EXPECT_NE(refusal(old).find("schema version"), std::string::npos) << refusal(old);
   helix::MotionLibrary dangling = good;
   dangling.maneuvers()[1].to_trim_id(77);
-  EXPECT_NE(refusal(dangling).find("refers to a trim"), std::string::npos) << refusal(dangling);
+  expect_refused(dangling, "maneuvers[1] (id ",
+                 "to_trim 77 is not a trim of the library (dangling trim id)");
   helix::MotionLibrary nan = good;
   nan.maneuvers()[0].duration(std::numeric_limits<double>::quiet_NaN());
-  EXPECT_NE(refusal(nan).find("duration"), std::string::npos) << refusal(nan);
+  expect_refused(nan, "maneuvers[0] (id ", "duration is nan");
   helix::MotionLibrary nan_trim = good;
   nan_trim.trims()[0].attitude().theta(std::numeric_limits<double>::infinity());
-  EXPECT_NE(refusal(nan_trim).find("attitude"), std::string::npos) << refusal(nan_trim);
+  expect_refused(nan_trim, "trims[0] (id ", "attitude.theta is inf");
+  helix::MotionLibrary not_rotation = good;
+  not_rotation.maneuvers()[0].delta_rotation().m()[0] = 2.0;
+  expect_refused(not_rotation, "maneuvers[0] (id ", "delta_rotation is not a rotation");
+  helix::MotionLibrary duplicate = good;
+  duplicate.trims()[1].id(good.trims()[0].id());
+  expect_refused(duplicate, "trims[1] (id ", "duplicate trim id");
+  helix::MotionLibrary negative = good;
+  negative.trims()[1].condition().speed(-3.0);
+  expect_refused(negative, "trims[1] (id ", "condition.speed is negative (-3)");
+  helix::MotionLibrary late = good;
+  late.maneuvers()[1].samples()[1].t(-1.0);
+  expect_refused(late, "maneuvers[1] (id ", ".samples[1]: t is negative (-1)");
 }
 
 }  // namespace
