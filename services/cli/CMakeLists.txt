@@ -11,7 +11,7 @@ add_executable(helix
   controller_command.cpp
   estimator_command.cpp
   flight_json.cpp
-  report_command.cpp)
+  report_command.cpp
   control_command.cpp)
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library
