@@ -82,8 +82,9 @@ std::string last_lines(const std::string& text, std::size_t count) {
   return text.substr(begin, end - begin);
 }
 
-Supervisor::Supervisor(const SystemFile& system)
+Supervisor::Supervisor(const SystemFile& system, double time_limit)
     : system_(system),
+      time_limit_(time_limit),
       order_(start_order(system.processes).order),
       processes_(system.processes.size()),
       jobs_(system.jobs.size()) {}
@@ -117,6 +118,10 @@ Action Supervisor::next(double now) {
     if (stop_returned_) return {};
     stop_returned_ = true;
     return {Action::Kind::kStop, 0};
+  }
+  if (time_limit_ > 0.0 && now > time_limit_) {
+    stop(StopCause::kFailed, 1, "the launch did not end within " + seconds(time_limit_));
+    return next(now);
   }
   for (std::size_t i = 0; i < processes_.size(); ++i) {
     const ProcessSpec& p = system_.processes[i];

@@ -43,8 +43,9 @@ enum class UnitState { kWaiting, kRunning, kReady, kExited };
 
 class Supervisor {
  public:
-  // `system` must be valid (parse_system ok); times are seconds on any monotonic clock.
-  explicit Supervisor(const SystemFile& system);
+  // `system` must be valid (parse_system ok); times are seconds on any monotonic clock from the
+  // launch's start. `time_limit` > 0: the whole launch fails when it has not ended by then.
+  explicit Supervisor(const SystemFile& system, double time_limit = 0.0);
 
   // The next action at time `now`; call again until kNone. kStop is returned once.
   Action next(double now);
@@ -83,6 +84,7 @@ class Supervisor {
   bool dependencies_ready(const ProcessSpec& p) const;
 
   const SystemFile& system_;
+  double time_limit_;
   std::vector<std::size_t> order_;
   std::vector<Unit> processes_;
   std::vector<Unit> jobs_;

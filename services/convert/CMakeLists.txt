@@ -18,3 +18,8 @@ target_link_libraries(helix_vehicle_convert PUBLIC helix_convert helix_sim PRIVA
 add_library(helix_estimate_convert STATIC estimate_convert.cpp)
 target_link_libraries(helix_estimate_convert PUBLIC helix_vehicle_convert helix_estimator
   PRIVATE helix_warnings)
+
+# helix_health_convert: a heartbeat's state (health.idl) -> libcore/launch, for `helix launch`.
+add_library(helix_health_convert STATIC health_convert.cpp)
+target_include_directories(helix_health_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_health_convert PUBLIC helix_idl helix_launch PRIVATE helix_warnings)

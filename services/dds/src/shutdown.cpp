@@ -9,6 +9,7 @@ namespace helix::dds {
 
 namespace {
 std::atomic<bool> g_shutdown{false};
+std::atomic<int> g_signal{0};
 
 sigset_t shutdown_set() {
   sigset_t set;
@@ -33,9 +34,12 @@ bool wait_for_shutdown(std::chrono::milliseconds timeout) {
   timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
   const int sig = sigtimedwait(&set, nullptr, &ts);
   if (sig == SIGINT || sig == SIGTERM) {
+    g_signal.store(sig);
     g_shutdown.store(true);
   }
   return g_shutdown.load();
 }
+
+int shutdown_signal() { return g_signal.load(); }
 
 }  // namespace helix::dds

@@ -172,6 +172,22 @@ TEST(Supervisor, AJobTimesOut) {
   EXPECT_EQ(s.reason(), "job 'plan' did not finish within 20 s");
 }
 
+TEST(Supervisor, TheWholeLaunchHasATimeLimit) {
+  const hl::SystemFile system = system_of(kSystem);
+  hl::Supervisor s(system, 30.0);
+  bring_up(s);
+  s.job_started(s.next(2.0).index, 200, 2.0);
+  EXPECT_EQ(s.next(21.0).kind, Kind::kStop);  // the job's own limit (20 s) comes first
+  EXPECT_EQ(s.reason(), "job 'plan' did not finish within 20 s");
+  hl::Supervisor idle(system, 30.0);
+  idle.process_started(idle.next(0.0).index, 100, 0.0);
+  idle.process_healthy(kServer);
+  EXPECT_EQ(idle.next(29.0).kind, Kind::kStartProcess);
+  EXPECT_EQ(idle.next(30.5).kind, Kind::kStop);
+  EXPECT_EQ(idle.exit_code(), 1);
+  EXPECT_EQ(idle.reason(), "the launch did not end within 30 s");
+}
+
 TEST(Supervisor, ASignalStopsEverything) {
   const hl::SystemFile system = system_of(kSystem);
   hl::Supervisor s(system);

@@ -13,4 +13,7 @@ void block_shutdown_signals();
 // (and on every later call).
 bool wait_for_shutdown(std::chrono::milliseconds timeout);
 
+// The signal that asked for the shutdown (SIGINT or SIGTERM), 0 while none has arrived.
+int shutdown_signal();
+
 }  // namespace helix::dds
