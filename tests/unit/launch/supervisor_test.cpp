@@ -177,7 +177,7 @@ TEST(Supervisor, TheWholeLaunchHasATimeLimit) {
   hl::Supervisor s(system, 30.0);
   bring_up(s);
   s.job_started(s.next(2.0).index, 200, 2.0);
-  EXPECT_EQ(s.next(21.0).kind, Kind::kStop);  // the job's own limit (20 s) comes first
+  EXPECT_EQ(s.next(22.5).kind, Kind::kStop);  // the job's own limit (20 s) comes first
   EXPECT_EQ(s.reason(), "job 'plan' did not finish within 20 s");
   hl::Supervisor idle(system, 30.0);
   idle.process_started(idle.next(0.0).index, 100, 0.0);
