@@ -8,6 +8,7 @@ add_executable(helix
   library_command.cpp
   library_remote_command.cpp
   plan_command.cpp
+  plan_remote_command.cpp
   controller_command.cpp
   estimator_command.cpp
   launch_command.cpp)

@@ -1,6 +1,7 @@
 // `helix plan`: compatibilizes a mission's way-point path with a motion library (section III of
 // the paper: primitives 1-3, eqs 34-62) or plans a section IV-C baseline (instant switching,
-// cosine interpolation 70-71), and prints the plan and the sampled goal trajectory.
+// cosine interpolation 70-71), and prints the plan and the sampled goal trajectory; with --remote,
+// asks helix-smoother over DDS instead (plan_remote_command.cpp).
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -12,6 +13,7 @@
 
 #include "commands.hpp"
 #include "library/library_file.hpp"
+#include "plan_remote.hpp"
 #include "smoother/kinematic_library.hpp"
 #include "smoother/mission_file.hpp"
 #include "smoother/smoother.hpp"
@@ -21,6 +23,7 @@ namespace helix::cli {
 namespace {
 
 namespace sm = helix::smoother;
+namespace hd = helix::dds;
 
 struct PlanCommandOptions {
   std::string library_path;
@@ -32,6 +35,8 @@ struct PlanCommandOptions {
   std::optional<double> sample_period;
   std::optional<double> cosine_support;
   bool json = false;
+  bool remote = false;
+  RemotePlanOptions remote_options;
 };
 
 nlohmann::json vec(const library::Vec3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -155,6 +160,26 @@ void print_text(const sm::Smoother& smoother, const sm::MissionFile& file,
             << " s; max load factor " << smoother.max_load_factor() << "\n";
 }
 
+// The mission file with the command line's options over its own.
+sm::MissionFile mission_of(const PlanCommandOptions& o) {
+  sm::MissionFile file;
+  try {
+    file = sm::load_mission_file(o.mission_path);
+  } catch (const sm::MissionFileError& e) {
+    throw CliError(e.what());
+  }
+  sm::PlanOptions& options = file.options;
+  try {
+    if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
+    if (!o.strategy.empty()) options.strategy = sm::parse_strategy(o.strategy);
+  } catch (const sm::MissionFileError& e) {
+    throw CliError(std::string("--") + e.what());
+  }
+  if (o.sample_period) options.sample_period = *o.sample_period;
+  if (o.cosine_support) options.cosine_support = *o.cosine_support;
+  return file;
+}
+
 void run_plan(const PlanCommandOptions& o) {
   library::MotionLibrary lib;
   if (!o.library_path.empty() && o.kinematic_library) {
@@ -169,21 +194,8 @@ void run_plan(const PlanCommandOptions& o) {
   } else {
     throw CliError("a motion library is needed: --library FILE or --kinematic-library");
   }
-  sm::MissionFile file;
-  try {
-    file = sm::load_mission_file(o.mission_path);
-  } catch (const sm::MissionFileError& e) {
-    throw CliError(e.what());
-  }
-  sm::PlanOptions options = file.options;
-  try {
-    if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
-    if (!o.strategy.empty()) options.strategy = sm::parse_strategy(o.strategy);
-  } catch (const sm::MissionFileError& e) {
-    throw CliError(std::string("--") + e.what());
-  }
-  if (o.sample_period) options.sample_period = *o.sample_period;
-  if (o.cosine_support) options.cosine_support = *o.cosine_support;
+  const sm::MissionFile file = mission_of(o);
+  const sm::PlanOptions& options = file.options;
   const sm::Mission mission = file.mission();
   const std::size_t n = file.waypoints_ned.size();
   sm::Capacities capacities;
@@ -233,7 +245,30 @@ void add_plan_command(CLI::App& app) {
   plan->add_option("--sample-period", options->sample_period, "Goal trajectory step [s]");
   plan->add_option("--cosine-support", options->cosine_support, "Support of (70)-(71) [s]");
   plan->add_flag("--json", options->json, "Print the plan and the sampled trajectory as JSON");
-  plan->callback([options] { run_plan(*options); });
+  plan->add_flag("--remote", options->remote,
+                 "Ask helix-smoother over DDS (its library) instead of planning here");
+  hd::add_dds_options(*plan, options->remote_options.dds);
+  plan->add_option("--vehicle-id", options->remote_options.vehicle_id, "With --remote: vehicle")
+      ->capture_default_str();
+  plan->add_option("--library-id", options->remote_options.library_id,
+                   "With --remote: library to plan with (default: the smoother's)");
+  plan->add_option("--timeout", options->remote_options.timeout,
+                   "With --remote: seconds to wait for the smoother and its answer")
+      ->capture_default_str();
+  plan->add_option("--out", options->remote_options.out, "With --remote: write the reply as JSON");
+  plan->callback([options] {
+    if (!options->remote) {
+      run_plan(*options);
+      return;
+    }
+    if (!options->library_path.empty() || options->kinematic_library) {
+      throw CliError(
+          "--remote plans with helix-smoother's library: no --library or "
+          "--kinematic-library");
+    }
+    options->remote_options.json = options->json;
+    run_remote_plan(mission_of(*options), options->remote_options);
+  });
 }
 
 }  // namespace helix::cli
