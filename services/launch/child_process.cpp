@@ -21,6 +21,8 @@ namespace helix::launch {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 bool executable_file(const std::string& path) {
   struct stat st {};
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
@@ -108,10 +110,13 @@ Spawned spawn(const SpawnSpec& spec) {
   return {pid, {}};
 }
 
-bool try_reap(int pid, ExitStatus& status) {
+void become_subreaper() { prctl(PR_SET_CHILD_SUBREAPER, 1); }
+
+bool reap_any(int& pid, ExitStatus& status) {
   int wait_status = 0;
-  const pid_t r = waitpid(pid, &wait_status, WNOHANG);
-  if (r != pid) return false;
+  const pid_t r = waitpid(-1, &wait_status, WNOHANG);
+  if (r <= 0) return false;
+  pid = r;
   status = status_of(wait_status);
   return true;
 }
@@ -120,31 +125,23 @@ void stop_groups(const std::vector<int>& pids, const std::vector<int>& all_group
                  std::chrono::milliseconds grace,
                  const std::function<void(int pid, ExitStatus status)>& on_exit) {
   std::set<int> running(pids.begin(), pids.end());
-  for (const int pid : running) kill(-pid, SIGTERM);
-  const auto deadline = std::chrono::steady_clock::now() + grace;
-  const auto reap_all = [&] {
-    for (auto it = running.begin(); it != running.end();) {
+  const auto reap_until = [&](Clock::time_point deadline, bool leaders_only) {
+    while (Clock::now() < deadline && !(leaders_only && running.empty())) {
+      int pid = 0;
       ExitStatus status;
-      if (try_reap(*it, status)) {
-        on_exit(*it, status);
-        it = running.erase(it);
-      } else {
-        ++it;
+      while (reap_any(pid, status)) {
+        if (running.erase(pid) != 0) on_exit(pid, status);
       }
+      siginfo_t info{};
+      if (waitid(P_ALL, 0, &info, WEXITED | WNOHANG | WNOWAIT) < 0 && errno == ECHILD) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   };
-  while (!running.empty() && std::chrono::steady_clock::now() < deadline) {
-    reap_all();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  for (const int pid : running) kill(-pid, SIGKILL);
-  for (const int pid : running) {
-    int wait_status = 0;
-    while (waitpid(pid, &wait_status, 0) < 0 && errno == EINTR) {
-    }
-    on_exit(pid, status_of(wait_status));
-  }
-  for (const int pgid : all_groups) kill(-pgid, SIGKILL);  // stragglers whose leader is gone
+  for (const int pid : running) kill(-pid, SIGTERM);
+  reap_until(Clock::now() + grace, true);
+  for (const int pgid : all_groups) kill(-pgid, SIGKILL);
+  reap_until(Clock::now() + std::chrono::seconds(5), false);
+  for (const int pid : running) on_exit(pid, {0, SIGKILL});  // not reaped in 5 s after SIGKILL
 }
 
 std::map<std::string, std::string> current_environment() {

@@ -36,12 +36,17 @@ struct Spawned {
 };
 Spawned spawn(const SpawnSpec& spec);
 
-// The exit of `pid` if it has ended (reaped), without waiting.
-bool try_reap(int pid, ExitStatus& status);
+// Makes the launcher the reaper of its children's orphans (PR_SET_CHILD_SUBREAPER), so that
+// no process of its groups outlives it as a zombie of someone else.
+void become_subreaper();
+
+// Reaps one ended child, without waiting: a process started, or an orphan of one; false when
+// none has ended.
+bool reap_any(int& pid, ExitStatus& status);
 
 // Stops the process groups `pids` (running group leaders from spawn): SIGTERM, then SIGKILL
-// after `grace`, and reaps every leader (`on_exit` is told each one's end); then SIGKILL to
-// every group of `all_groups`, for stragglers whose leader is already gone.
+// after `grace` (`on_exit` is told each leader's end); then SIGKILL to every group of
+// `all_groups`, for the members left, and reaps every child and orphan.
 void stop_groups(const std::vector<int>& pids, const std::vector<int>& all_groups,
                  std::chrono::milliseconds grace,
                  const std::function<void(int pid, ExitStatus status)>& on_exit);

@@ -203,14 +203,13 @@ class Launch {
   }
 
   void reap(Supervisor& supervisor) {
-    for (auto it = running_.begin(); it != running_.end();) {
-      ExitStatus status;
-      if (!try_reap(it->first, status)) {
-        ++it;
-        continue;
-      }
+    int pid = 0;
+    ExitStatus status;
+    while (reap_any(pid, status)) {
+      const auto it = running_.find(pid);
+      if (it == running_.end()) continue;  // an orphan of a child's
       const Unit& u = *it->second;
-      it = running_.erase(it);
+      running_.erase(it);
       if (u.job) {
         echo_job_output();
         say("job " + u.name + " " + describe(status));
@@ -284,6 +283,7 @@ class Launch {
 
 int launch(const LaunchOptions& options) {
   hd::block_shutdown_signals();
+  become_subreaper();
   Launch run(options);
   return run.run();
 }

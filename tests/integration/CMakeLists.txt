@@ -69,3 +69,17 @@ target_compile_definitions(helix_test_estimator_service PRIVATE
 add_dependencies(helix_test_estimator_service helix-sim helix-estimator helix_estimator_probe)
 gtest_discover_tests(helix_test_estimator_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
   LABELS integration)
+
+# helix launch (domains 180-182): library server + smoother brought up by health, helix plan
+# --remote as the job; a service killed and a SIGINT to the launcher leave no process behind.
+add_executable(helix_test_launch_integration launch_test.cpp)
+target_link_libraries(helix_test_launch_integration PRIVATE helix_test_support GTest::gtest_main
+  helix_warnings)
+target_compile_definitions(helix_test_launch_integration PRIVATE
+  HELIX_CLI_PATH="$<TARGET_FILE:helix>"
+  HELIX_LIBRARY_SERVER_PATH="$<TARGET_FILE:helix-library-server>"
+  HELIX_SMOOTHER_PATH="$<TARGET_FILE:helix-smoother>"
+  HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(helix_test_launch_integration helix helix-library-server helix-smoother)
+gtest_discover_tests(helix_test_launch_integration DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
+  LABELS integration)

@@ -85,6 +85,12 @@ void Process::terminate() {
   }
 }
 
+void Process::signal(int signal) {
+  if (!exited_ && pid_ > 0) {
+    kill(pid_, signal);
+  }
+}
+
 std::string Process::output() const {
   std::ifstream in(log_path_);
   std::stringstream ss;

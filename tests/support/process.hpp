@@ -22,6 +22,9 @@ class Process {
   int wait(std::chrono::milliseconds timeout);
   // Sends SIGTERM.
   void terminate();
+  // Sends `signal`.
+  void signal(int signal);
+  int pid() const { return pid_; }
   // Everything the process printed so far (stdout and stderr).
   std::string output() const;
   // Waits until the output contains `text`; false on timeout or process exit.

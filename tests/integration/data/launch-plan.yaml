@@ -1,5 +1,6 @@
 # helix launch in the integration tests (launch_test.cpp): the library server and the smoother,
-# ready when their heartbeats say OK, then `helix plan --remote` as the job.
+# ready when their heartbeats say OK, then `helix plan --remote` as the job and a job that holds
+# the system up for ${hold} s (a shell with a background child: the launcher stops the group).
 name: launch-plan
 stop_grace: 5
 vars:
@@ -7,6 +8,7 @@ vars:
   vehicle: ${system_dir}/../../../libcore/vehicle/data/lynx.yaml
   mission: ${system_dir}/../../../deploy/missions/reference.yaml
   mode: compatibilized
+  hold: "0"
 processes:
   - name: library-server
     executable: helix-library-server
@@ -22,3 +24,6 @@ jobs:
     args: [plan, --remote, --mission, "${mission}", --mode, "${mode}", --timeout, "15",
            --out, "${run_dir}/plan.json"]
     timeout: 30
+  - name: hold
+    executable: bash
+    args: [-c, "sleep ${hold} & wait"]

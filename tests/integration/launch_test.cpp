@@ -1,0 +1,191 @@
+// helix launch with real services over real DDS (tests/integration/data/launch-plan.yaml):
+// helix-library-server and helix-smoother started in order and found ready on helix/health,
+// then `helix plan --remote` as the job plans exactly as `helix plan` plans the file; a service
+// killed with SIGKILL while the system runs ends the launch naming it, with its log; SIGINT to
+// the launcher stops everything. After each, no process of any group the launcher made is left.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+
+using helix::test::Process;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kHelix = HELIX_CLI_PATH;
+const std::string kSource = HELIX_SOURCE_DIR;
+const std::string kSystem = kSource + "/tests/integration/data/launch-plan.yaml";
+
+// The DDS isolation of every test, and the services found on PATH as the system file names them.
+std::map<std::string, std::string> launch_env(int domain) {
+  auto env = helix::test::isolated_dds_env(domain);
+  const char* path = std::getenv("PATH");
+  env["PATH"] = fs::path(HELIX_CLI_PATH).parent_path().string() + ":" +
+                fs::path(HELIX_LIBRARY_SERVER_PATH).parent_path().string() + ":" +
+                fs::path(HELIX_SMOOTHER_PATH).parent_path().string() + ":" +
+                (path ? path : "/usr/bin:/bin");
+  return env;
+}
+
+// A run folder holding the kinematic library the system file's server serves.
+std::string run_folder(const std::string& test, int domain) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("helix-launch-" + test + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Process make({kHelix, "library", "kinematic", "--out", (dir / "kinematic.helixlib").string()},
+               helix::test::isolated_dds_env(domain));
+  EXPECT_EQ(make.wait(60s), 0) << make.output();
+  return dir.string();
+}
+
+// name -> pid of every process and job the launcher reports starting.
+std::map<std::string, int> started(const std::string& out) {
+  std::map<std::string, int> pids;
+  const std::regex line(R"((?:started|job) ([A-Za-z0-9_.-]+) \(pid (\d+)\))");
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator();
+       ++it) {
+    pids[(*it)[1].str()] = std::stoi((*it)[2].str());
+  }
+  return pids;
+}
+
+// Nothing of the launcher's making runs any more: no leader and no member of its groups.
+void expect_nothing_left(const std::map<std::string, int>& pids) {
+  for (const auto& [name, pid] : pids) {
+    errno = 0;
+    EXPECT_EQ(kill(pid, 0), -1) << name << " (pid " << pid << ") still runs";
+    EXPECT_EQ(errno, ESRCH) << name;
+    errno = 0;
+    EXPECT_EQ(kill(-pid, 0), -1) << "process group " << pid << " of " << name << " not empty";
+    EXPECT_EQ(errno, ESRCH) << name;
+  }
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+double json_number(const std::string& out, const std::string& key) {
+  const auto at = out.find("\"" + key + "\": ");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(out.substr(at + key.size() + 4));
+}
+
+}  // namespace
+
+TEST(Launch, StartsTheServicesByHealthAndPlansRemotely) {
+  constexpr int kDomain = 180;
+  const std::string run = run_folder("plan", kDomain);
+  Process launch({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(kDomain),
+                  "--timeout", "60"},
+                 launch_env(kDomain));
+  ASSERT_EQ(launch.wait(90s), 0) << launch.output();
+  const std::string out = launch.output();
+  // Started in dependency order, each once its predecessor was found ready.
+  const auto server_ready = out.find("library-server ready: helix-library-server/kinematic OK");
+  const auto smoother_started = out.find("started smoother");
+  const auto smoother_ready = out.find("smoother ready: helix-smoother OK");
+  const auto job = out.find("job plan (pid");
+  ASSERT_NE(server_ready, std::string::npos) << out;
+  ASSERT_NE(smoother_ready, std::string::npos) << out;
+  EXPECT_LT(server_ready, smoother_started) << out;
+  EXPECT_LT(smoother_ready, job) << out;
+  EXPECT_NE(out.find("ACCEPTED: mission reference"), std::string::npos) << out;
+  EXPECT_NE(out.find("the last job, 'hold', succeeded"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped smoother: exited with status 0"), std::string::npos) << out;
+  // The plan that came over DDS is the plan of the file with the same library, to the digit.
+  Process local({kHelix, "plan", "--library", run + "/kinematic.helixlib", "--mission",
+                 kSource + "/deploy/missions/reference.yaml", "--json"},
+                helix::test::isolated_dds_env(kDomain));
+  ASSERT_EQ(local.wait(60s), 0) << local.output();
+  const std::string remote = read(run + "/plan.json");
+  EXPECT_GT(json_number(remote, "total_time"), 100.0) << remote.substr(0, 400);
+  EXPECT_EQ(json_number(remote, "total_time"), json_number(local.output(), "total_time"));
+  EXPECT_EQ(json_number(remote, "max_load_factor"), json_number(local.output(), "max_load_factor"));
+  // Every process's log kept in the run folder.
+  EXPECT_NE(read(run + "/logs/smoother.log").find("using library 'kinematic'"), std::string::npos);
+  EXPECT_NE(read(run + "/logs/plan.log").find("ACCEPTED"), std::string::npos);
+  const auto pids = started(out);
+  EXPECT_EQ(pids.size(), 4u) << out;
+  expect_nothing_left(pids);
+  fs::remove_all(run);
+}
+
+TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
+  constexpr int kDomain = 181;
+  const std::string run = run_folder("kill", kDomain);
+  Process launch({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(kDomain),
+                  "--var", "hold=60"},
+                 launch_env(kDomain));
+  ASSERT_TRUE(launch.wait_for_output("job hold (pid", 60s)) << launch.output();
+  const auto pids = started(launch.output());
+  ASSERT_EQ(pids.count("smoother"), 1u) << launch.output();
+  const int smoother = pids.at("smoother");
+  ASSERT_EQ(kill(smoother, SIGKILL), 0);
+  EXPECT_EQ(launch.wait(30s), 1) << launch.output();
+  const std::string out = launch.output();
+  EXPECT_NE(out.find("helix launch: process 'smoother' (helix-smoother, pid " +
+                     std::to_string(smoother) + ") killed by signal 9 (SIGKILL)"),
+            std::string::npos)
+      << out;
+  // Its last log lines, from its log in the run folder.
+  EXPECT_NE(out.find("last lines of " + run + "/logs/smoother.log:\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("request 1 for 'lynx-1': accepted"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped library-server: exited with status 0"), std::string::npos) << out;
+  expect_nothing_left(started(out));  // the hold job's shell and its background sleep included
+  fs::remove_all(run);
+}
+
+TEST(Launch, SigintStopsEveryProcess) {
+  constexpr int kDomain = 182;
+  const std::string run = run_folder("sigint", kDomain);
+  Process launch({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(kDomain),
+                  "--var", "hold=60"},
+                 launch_env(kDomain));
+  ASSERT_TRUE(launch.wait_for_output("job hold (pid", 60s)) << launch.output();
+  launch.signal(SIGINT);
+  EXPECT_EQ(launch.wait(30s), 128 + SIGINT) << launch.output();
+  const std::string out = launch.output();
+  EXPECT_NE(out.find("stopped by SIGINT"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped smoother: exited with status 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped library-server: exited with status 0"), std::string::npos) << out;
+  const auto pids = started(out);
+  EXPECT_EQ(pids.size(), 4u) << out;
+  expect_nothing_left(pids);
+  fs::remove_all(run);
+}
+
+TEST(Launch, ABadSystemFileOrAMissingExecutableStartsNothing) {
+  const auto env = launch_env(183);
+  Process bad_var({kHelix, "launch", kSystem, "--var", "colour=red", "--run-dir", "/tmp/x"}, env);
+  EXPECT_EQ(bad_var.wait(30s), 1) << bad_var.output();
+  EXPECT_NE(bad_var.output().find("--var colour: " + kSystem + " has no such variable under vars"),
+            std::string::npos)
+      << bad_var.output();
+  auto no_path = env;
+  no_path["PATH"] = "/nonexistent";
+  const std::string run =
+      fs::temp_directory_path() / ("helix-launch-path-" + std::to_string(getpid()));
+  Process missing({kHelix, "launch", kSystem, "--run-dir", run}, no_path);
+  EXPECT_EQ(missing.wait(30s), 1) << missing.output();
+  EXPECT_NE(missing.output().find("processes[0] 'library-server': 'helix-library-server' not found "
+                                  "on PATH (/nonexistent)"),
+            std::string::npos)
+      << missing.output();
+  EXPECT_EQ(missing.output().find("started"), std::string::npos) << missing.output();
+  fs::remove_all(run);
+}
