@@ -185,7 +185,12 @@ class Parser {
     if (const YAML::Node vars = root["vars"]) {
       if (!vars.IsMap()) fail("vars", "expected a mapping NAME: value");
       for (const auto& kv : vars) {
-        s.vars[kv.first.Scalar()] = text(kv.second, "vars." + kv.first.Scalar());
+        const std::string key = kv.first.Scalar();
+        if (kv.second.IsNull()) {
+          s.required_vars.push_back(key);
+        } else {
+          s.vars[key] = text(kv.second, "vars." + key);
+        }
       }
     }
     const YAML::Node processes = root["processes"];
@@ -329,14 +334,21 @@ SystemFileResult substitute(const SystemFile& system,
   result.system = system;
   try {
     std::map<std::string, std::string> vars = variables;
+    for (const std::string& name : system.required_vars) {
+      if (variables.count(name) == 0) {
+        throw Error(origin + ": vars." + name + ": has no value: give one with --var " + name +
+                    "=VALUE");
+      }
+    }
     for (const auto& [name, value] : system.vars) {
       if (variables.count(name) == 0)
         vars[name] = replaced(value, variables, "vars." + name, origin);
     }
     for (std::size_t i = 0; i < result.system.processes.size(); ++i) {
       ProcessSpec& p = result.system.processes[i];
-      replace_all(p.executable, p.args, p.env, vars, "processes[" + std::to_string(i) + "]",
-                  origin);
+      const std::string field = "processes[" + std::to_string(i) + "]";
+      replace_all(p.executable, p.args, p.env, vars, field, origin);
+      p.health_service = replaced(p.health_service, vars, field + ".ready.health", origin);
     }
     for (std::size_t i = 0; i < result.system.jobs.size(); ++i) {
       JobSpec& j = result.system.jobs[i];

@@ -49,6 +49,7 @@ struct SystemFile {
   int domain = -1;          // DDS domain id; -1 = not given (--domain, $HELIX_DOMAIN_ID, 0)
   double stop_grace = 5.0;  // s between SIGTERM and SIGKILL when stopping
   std::map<std::string, std::string> vars;  // defaults of ${NAME}; `helix launch --var` overrides
+  std::vector<std::string> required_vars;   // declared without a value (`NAME: ~`): --var needed
   std::vector<ProcessSpec> processes;
   std::vector<JobSpec> jobs;
 };
@@ -64,10 +65,11 @@ struct SystemFileResult {
 SystemFileResult parse_system(const std::string& yaml_text, const std::string& origin);
 SystemFileResult load_system_file(const std::string& path);
 
-// Replaces ${NAME} in every executable, argument and environment value: `variables` first (the
-// launcher's run_dir, domain, system_dir and --var values), then the file's vars (whose own
-// values may use `variables`). "$${" is a literal "${". Not ok, naming the field, on an unknown
-// or unterminated reference.
+// Replaces ${NAME} in every executable, argument, environment value and health service name:
+// `variables` first (the launcher's run_dir, domain, system_dir and --var values), then the file's
+// vars (whose own values may use `variables`). "$${" is a literal "${". Not ok, naming the field,
+// on an unknown or unterminated reference, and when a required variable has no value in
+// `variables`.
 SystemFileResult substitute(const SystemFile& system,
                             const std::map<std::string, std::string>& variables,
                             const std::string& origin);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -121,7 +122,9 @@ class Launch {
          fs::absolute(options_.system_path).parent_path().lexically_normal().string()}};
     for (const auto& [name, value] : options_.vars) {
       if (vars.count(name) != 0) throw LaunchError("--var " + name + ": a built-in variable");
-      if (loaded.system.vars.count(name) == 0) {
+      const auto& required = loaded.system.required_vars;
+      if (loaded.system.vars.count(name) == 0 &&
+          std::find(required.begin(), required.end(), name) == required.end()) {
         throw LaunchError("--var " + name + ": " + options_.system_path +
                           " has no such variable under vars");
       }

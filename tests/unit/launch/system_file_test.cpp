@@ -169,6 +169,18 @@ TEST(SystemFile, AnUnknownVariableNamesTheField) {
             "sys.yaml: processes[0].args[1]: unknown variable '${gains}' (known: run_dir)");
 }
 
+TEST(SystemFile, ARequiredVariableMustBeGiven) {
+  const auto r = parsed(
+      "vars: {library: ~}\nprocesses:\n  - {name: a, executable: x, args: ['${library}']}\n");
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.system.required_vars, (std::vector<std::string>{"library"}));
+  EXPECT_EQ(hl::substitute(r.system, {{"run_dir", "/r"}}, "sys.yaml").reason,
+            "sys.yaml: vars.library: has no value: give one with --var library=VALUE");
+  const auto given = hl::substitute(r.system, {{"library", "/l.helixlib"}}, "sys.yaml");
+  ASSERT_TRUE(given.ok()) << given.reason;
+  EXPECT_EQ(given.system.processes[0].args[0], "/l.helixlib");
+}
+
 TEST(SystemFile, SubstitutionOfText) {
   const std::map<std::string, std::string> vars{{"a", "1"}, {"bb", "two"}};
   EXPECT_EQ(hl::substitute("${a}-${bb}${a}", vars).text, "1-two1");
@@ -190,14 +202,23 @@ TEST(SystemFile, HealthServicePatterns) {
 TEST(SystemFile, TheExperimentsSystemFileIsValid) {
   const auto r = hl::load_system_file(HELIX_EXPERIMENT_SYSTEM);
   ASSERT_TRUE(r.ok()) << r.reason;
-  EXPECT_EQ(r.system.processes.size(), 5u);
-  const auto s = hl::substitute(r.system,
-                                {{"run_dir", "/r"},
-                                 {"domain", "42"},
-                                 {"system_dir", "/d"},
-                                 {"build", "/b"},
-                                 {"library", "/l"},
-                                 {"gains", "/g"}},
-                                HELIX_EXPERIMENT_SYSTEM);
-  EXPECT_TRUE(s.ok()) << s.reason;
+  const std::vector<std::string> expected = {"helix-library-server", "helix-smoother", "helix-sim",
+                                             "helix-estimator", "helix-controller"};
+  ASSERT_EQ(r.system.processes.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(r.system.processes[i].executable, expected[i]);
+    EXPECT_EQ(r.system.processes[i].ready, hl::Readiness::kHealthy) << expected[i];
+  }
+  // The library and the gains must be given; the rest has defaults.
+  EXPECT_EQ(r.system.required_vars, (std::vector<std::string>{"library", "gains"}));
+  const std::map<std::string, std::string> builtins = {
+      {"run_dir", "/r"}, {"domain", "42"}, {"system_dir", "/d"}};
+  EXPECT_FALSE(hl::substitute(r.system, builtins, HELIX_EXPERIMENT_SYSTEM).ok());
+  auto given = builtins;
+  given["library"] = "/l";
+  given["gains"] = "/g";
+  const auto s = hl::substitute(r.system, given, HELIX_EXPERIMENT_SYSTEM);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.system.processes[2].health_service, "helix-sim/lynx-1");
+  EXPECT_EQ(s.system.jobs.front().args[1], "--remote");
 }

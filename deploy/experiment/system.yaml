@@ -1,0 +1,63 @@
+# The paper's experiment (section IV-C, issue 13) as five processes: the motion library served,
+# the smoother, the simulated Lynx in lock-step with the controller, the estimator, and the
+# tracking controller; then, as jobs, the reference mission sent as a path request and tracked.
+#   helix launch deploy/experiment/system.yaml --domain 42 \
+#       --var library=build/main/lynx-paper-KEY.helixlib --var gains=build/main/gains.yaml
+# Schema: docs/launch.md. Executables are found on PATH (deploy/main.sh puts the build's there).
+# Every log goes to RUN_DIR/logs/NAME.log; the sim records its truth in RUN_DIR/truth.log.
+#
+# NEEDS the controller (branch controller-service): the `controller` process (helix-controller)
+# and the `track` job (helix control) are written to the interface agreed for it and cannot run
+# on a build without them: the launch stops before starting anything, naming the executable.
+name: experiment
+stop_grace: 5
+vars:
+  library: ~                 # motion library file (helix library build), required
+  gains: ~                   # LQR output gains file (helix controller gains), required
+  mission: ${system_dir}/../missions/reference.yaml
+  mode: compatibilized       # compatibilized | instant | cosine
+  vehicle_id: lynx-1
+  vehicle: ${system_dir}/../../libcore/vehicle/data/lynx.yaml
+  sim_config: ${system_dir}/../sim/default.yaml   # ../sim/quiet.yaml-like files for Fig. 10
+  estimator_config: ${system_dir}/../estimator/default.yaml
+  state_source: estimate     # estimate | truth: what the controller feeds back
+  initial_speed: "20"        # m/s, the sim's initial trim: the reference mission's initial_speed
+processes:
+  - name: library-server
+    executable: helix-library-server
+    args: [--library, "${library}", --vehicle, "${vehicle}"]
+    ready: {health: "helix-library-server/*", timeout: 30}
+  - name: smoother
+    executable: helix-smoother
+    depends_on: [library-server]
+    ready: {health: helix-smoother, timeout: 30}   # OK once it holds the library
+  - name: sim
+    executable: helix-sim
+    args: [--mode, lockstep, --vehicle-id, "${vehicle_id}", --vehicle, "${vehicle}",
+           --config, "${sim_config}", --speed, "${initial_speed}", --lockstep-timeout, "60",
+           --record, "${run_dir}/truth.log"]
+    # In lock-step the sim stays STARTING until the controller's commands arrive: its heartbeat
+    # from this process is enough.
+    ready: {health: "helix-sim/${vehicle_id}", states: [STARTING, OK, DEGRADED], timeout: 30}
+  - name: estimator
+    executable: helix-estimator
+    args: [--vehicle-id, "${vehicle_id}", --config, "${estimator_config}"]
+    depends_on: [sim]
+    # STARTING until the first sensor samples, which flow once the loop steps.
+    ready: {health: "helix-estimator/${vehicle_id}", states: [STARTING, OK, DEGRADED], timeout: 30}
+  - name: controller         # NEEDS helix-controller (branch controller-service)
+    executable: helix-controller
+    args: [--vehicle-id, "${vehicle_id}", --gains, "${gains}", --state-source, "${state_source}",
+           --lock-step]
+    depends_on: [sim, estimator, smoother]
+    ready: {health: "helix-controller/${vehicle_id}", states: [OK, DEGRADED], timeout: 60}
+jobs:
+  - name: plan
+    executable: helix
+    args: [plan, --remote, --mission, "${mission}", --mode, "${mode}", --vehicle-id,
+           "${vehicle_id}", --timeout, "60", --out, "${run_dir}/plan.json"]
+    timeout: 90
+  - name: track              # NEEDS `helix control` (branch controller-service); arguments to
+    executable: helix        # be aligned with it when it lands
+    args: [control, track, --vehicle-id, "${vehicle_id}", --timeout, "1200"]
+    timeout: 1500
