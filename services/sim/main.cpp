@@ -92,6 +92,10 @@ class SimService {
               << options_.condition.climb_rate << " m/s, turn " << options_.condition.turn_rate
               << " rad/s, domain " << participant_.domain_id() << std::endl;
     if (lock_step_ && !wait_for_loop()) {
+      if (stopping_) {
+        std::cout << "stopped before the lock-step loop matched" << std::endl;
+        return 0;
+      }
       return fail("lock-step: no ActuatorCommand writer and SimClock reader matched within " +
                   seconds_text(options_.lockstep_timeout) + " s");
     }
@@ -141,10 +145,18 @@ class SimService {
            c.vehicle_id().to_string() == options_.vehicle_id;
   }
 
+  // The controller's command writer and a clock reader matched; false on timeout or on a
+  // shutdown asked meanwhile (stopping_).
   bool wait_for_loop() {
-    const auto timeout = to_ms(options_.lockstep_timeout);
-    return command_reader_.wait_for_matched(1, timeout) &&
-           clock_writer_.wait_for_matched(1, timeout);
+    const auto deadline = Clock::now() + to_ms(options_.lockstep_timeout);
+    while (command_reader_.matched() < 1 || clock_writer_.matched() < 1) {
+      if (hd::wait_for_shutdown(std::chrono::milliseconds(10))) {
+        stopping_ = true;
+        return false;
+      }
+      if (Clock::now() >= deadline) return false;
+    }
+    return true;
   }
 
   // The command answering step k; older ones are discarded. Empty on timeout or shutdown.
