@@ -70,7 +70,7 @@ add_dependencies(helix_test_estimator_service helix-sim helix-estimator helix_es
 gtest_discover_tests(helix_test_estimator_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
   LABELS integration)
 
-# helix launch (domains 180-182): library server + smoother brought up by health, helix plan
+# helix launch (domains 180-183; 184 is the sim test of SIGTERM before its loop): library server + smoother brought up by health, helix plan
 # --remote as the job; a service killed and a SIGINT to the launcher leave no process behind.
 add_executable(helix_test_launch_integration launch_test.cpp)
 target_link_libraries(helix_test_launch_integration PRIVATE helix_test_support GTest::gtest_main

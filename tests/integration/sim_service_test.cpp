@@ -205,6 +205,16 @@ TEST_F(SimService, LockStepWithoutCommandsGivesUp) {
   EXPECT_NE(sim.output().find("lock-step: no ActuatorCommand"), std::string::npos) << sim.output();
 }
 
+// SIGTERM while the lock-step sim waits for its loop stops it at once, cleanly (domain 184).
+TEST_F(SimService, LockStepStopsOnSigtermBeforeItsLoopMatched) {
+  Process sim({kSim, "--mode", "lockstep", "--lockstep-timeout", "60"}, isolated_dds_env(184));
+  ASSERT_TRUE(sim.wait_for_output("helix-sim: 'lynx-1' lockstep", 30s)) << sim.output();
+  sim.terminate();
+  EXPECT_EQ(sim.wait(10s), 0) << sim.output();  // -1 (killed at the timeout) before the fix
+  EXPECT_NE(sim.output().find("stopped before the lock-step loop matched"), std::string::npos)
+      << sim.output();
+}
+
 // Commands for another vehicle or of another schema version are ignored: the lock-step sim
 // never gets its step-0 command and gives up.
 TEST_F(SimService, LockStepIgnoresOtherVehiclesAndSchemaVersions) {
