@@ -6,7 +6,10 @@
 #   3. the paper's motion library (section IV-A), built with Ceres and verified with
 #      CVODE (about 6 min on 2 cores the first time; reused while its inputs are unchanged);
 #   4. the reference mission of section IV-C planned in the three modes, and a plot;
-#   5. the state estimator's consistency over 50 Monte-Carlo flights of the simulator, a plot.
+#   5. the state estimator's consistency over 50 Monte-Carlo flights of the simulator, a plot;
+#   6. the five services launched together (deploy/experiment/system.yaml, docs/launch.md), the
+#      reference mission sent over DDS and tracked, in the three modes (once the controller
+#      service is built).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -68,3 +71,20 @@ python3 "$ROOT/deploy/plot_plan.py" "$OUT/reference-plan-kinematic.png" "$MISSIO
 echo "== 5. The state estimator: NEES / NIS against their chi-square bounds over 50 flights"
 "$HELIX" estimator evaluate --runs 50 --seed 1 --plot "$OUT/estimator-errors.png"
 echo "plot: $OUT/estimator-errors.png"
+
+echo "== 6. The five services together: helix launch deploy/experiment/system.yaml"
+export PATH="$BUILD/services/cli:$BUILD/services/library-server:$BUILD/services/smoother:\
+$BUILD/services/sim:$BUILD/services/estimator:$BUILD/services/controller:$PATH"
+if command -v helix-controller >/dev/null && "$HELIX" control --help >/dev/null 2>&1; then
+  GAINS="$OUT/gains-$KEY.yaml"
+  if [ ! -f "$GAINS" ]; then
+    "$HELIX" controller gains --library "$LIBRARY" --out "$GAINS"
+  fi
+  for mode in compatibilized instant cosine; do
+    "$HELIX" launch "$ROOT/deploy/experiment/system.yaml" --domain "${HELIX_DOMAIN_ID:-42}" \
+      --run-dir "$OUT/experiment-$mode" --var library="$LIBRARY" --var gains="$GAINS" \
+      --var mode="$mode" || echo "the $mode run failed: $OUT/experiment-$mode/logs"
+  done
+else
+  echo "skipped: helix-controller and helix control are not built yet (branch controller-service)"
+fi
