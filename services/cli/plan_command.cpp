@@ -256,8 +256,14 @@ void add_plan_command(CLI::App& app) {
                    "With --remote: seconds to wait for the smoother and its answer")
       ->capture_default_str();
   plan->add_option("--out", options->remote_options.out, "With --remote: write the reply as JSON");
-  plan->callback([options] {
+  plan->callback([options, plan] {
     if (!options->remote) {
+      for (const char* remote_only : {"--domain", "--qos-file", "--participant-profile",
+                                      "--vehicle-id", "--library-id", "--timeout", "--out"}) {
+        if (plan->count(remote_only) > 0) {
+          throw CliError(std::string(remote_only) + " goes with --remote (a plan over DDS)");
+        }
+      }
       run_plan(*options);
       return;
     }

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "helix_dds/endpoints.hpp"
@@ -23,6 +24,12 @@ namespace {
 namespace hd = helix::dds;
 
 nlohmann::json vec(const helix::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+std::string seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
 
 bool is_trim(const helix::PlannedPrimitive& p) {
   return p.primitive_kind() == helix::PRIMITIVE_KIND_TRIM;
@@ -132,8 +139,7 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
   hd::Writer<helix::PathRequestPubSubType> requests(participant, helix::TOPIC_PATH_REQUEST);
   if (!requests.wait_for_matched(1, timeout)) {
     throw CliError("no helix-smoother matched on domain " +
-                   std::to_string(participant.domain_id()) + " within " +
-                   std::to_string(o.timeout) + " s");
+                   std::to_string(participant.domain_id()) + " within " + seconds(o.timeout));
   }
   requests.write(request);
   helix::PlannedTrajectory plan;
@@ -141,8 +147,7 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) {
       throw CliError("no planned trajectory for request 1 of '" + requester + "' within " +
-                     std::to_string(o.timeout) + " s on domain " +
-                     std::to_string(participant.domain_id()));
+                     seconds(o.timeout) + " on domain " + std::to_string(participant.domain_id()));
     }
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
     if (plans.take(plan, std::min(left, std::chrono::milliseconds(100))) &&
