@@ -199,22 +199,22 @@ void run_fly(const ControllerOptions& o) {
     rms[ct::kOutputNames[static_cast<std::size_t>(i)]] =
         m.rms_output_error[static_cast<std::size_t>(i)];
   }
-  const nlohmann::ordered_json j = {
-      {"mode", sm::to_string(options.mode)},
-      {"completed", m.completed},
-      {"diverged", m.diverged},
-      {"divergence", m.divergence},
-      {"flight_time", m.flight_time},
-      {"plan_time", plan.smoother->total_time()},
-      {"max_load_factor", m.max_load_factor},
-      {"max_load_factor_goal", m.max_load_factor_goal},
-      {"time_above_n_max", m.time_above_n_max},
-      {"rms_position_error", m.rms_position_error},
-      {"max_position_error", m.max_position_error},
-      {"rms_output_error", rms},
-      {"cost", m.cost},
-      {"feedback", o.feedback},
-      {"rms_estimate_position_error", fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
+  const nlohmann::ordered_json j = {{"mode", sm::to_string(options.mode)},
+                                    {"completed", m.completed},
+                                    {"diverged", m.diverged},
+                                    {"divergence", m.divergence},
+                                    {"flight_time", m.flight_time},
+                                    {"plan_time", plan.smoother->total_time()},
+                                    {"max_load_factor", m.max_load_factor},
+                                    {"max_load_factor_goal", m.max_load_factor_goal},
+                                    {"time_above_n_max", m.time_above_n_max},
+                                    {"rms_position_error", m.rms_position_error},
+                                    {"max_position_error", m.max_position_error},
+                                    {"rms_output_error", rms},
+                                    {"cost", m.cost},
+                                    {"feedback", o.feedback},
+                                    {"rms_estimate_position_error",
+                                     fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
 
