@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -85,6 +86,16 @@ double json_number(const std::string& out, const std::string& key) {
   return std::stod(out.substr(at + key.size() + 4));
 }
 
+// A launch of the system held up by its `hold` job for a minute, returned once that job runs.
+std::unique_ptr<Process> holding_launch(const std::string& run, int domain) {
+  auto launch = std::make_unique<Process>(
+      std::vector<std::string>{kHelix, "launch", kSystem, "--run-dir", run, "--domain",
+                               std::to_string(domain), "--var", "hold=60"},
+      launch_env(domain));
+  EXPECT_TRUE(launch->wait_for_output("job hold (pid", 60s)) << launch->output();
+  return launch;
+}
+
 }  // namespace
 
 TEST(Launch, StartsTheServicesByHealthAndPlansRemotely) {
@@ -128,10 +139,9 @@ TEST(Launch, StartsTheServicesByHealthAndPlansRemotely) {
 TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
   constexpr int kDomain = 181;
   const std::string run = run_folder("kill", kDomain);
-  Process launch({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(kDomain),
-                  "--var", "hold=60"},
-                 launch_env(kDomain));
-  ASSERT_TRUE(launch.wait_for_output("job hold (pid", 60s)) << launch.output();
+  const auto held = holding_launch(run, kDomain);
+  Process& launch = *held;
+  if (::testing::Test::HasFailure()) return;
   const auto pids = started(launch.output());
   ASSERT_EQ(pids.count("smoother"), 1u) << launch.output();
   const int smoother = pids.at("smoother");
@@ -153,10 +163,9 @@ TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
 TEST(Launch, SigintStopsEveryProcess) {
   constexpr int kDomain = 182;
   const std::string run = run_folder("sigint", kDomain);
-  Process launch({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(kDomain),
-                  "--var", "hold=60"},
-                 launch_env(kDomain));
-  ASSERT_TRUE(launch.wait_for_output("job hold (pid", 60s)) << launch.output();
+  const auto held = holding_launch(run, kDomain);
+  Process& launch = *held;
+  if (::testing::Test::HasFailure()) return;
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(30s), 128 + SIGINT) << launch.output();
   const std::string out = launch.output();
