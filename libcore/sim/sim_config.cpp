@@ -3,70 +3,44 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <initializer_list>
-#include <sstream>
+
+#include "config/yaml_fields.hpp"
 
 namespace helix::sim {
 
 namespace {
 
-class Reader {
+// The simulator configuration's fields: every key optional, unknown keys listed.
+class Reader : public config::YamlFields<SimConfigError> {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+  using YamlFields::YamlFields;
 
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw SimConfigError(origin_ + ": " + path + ": " + what);
+  YAML::Node parse(const std::string& text) const {
+    return YamlFields::parse(text, "not valid YAML");
   }
 
   // Checks that `node` is a map with keys among `allowed`.
-  void keys(const YAML::Node& node, const std::string& path,
-            std::initializer_list<const char*> allowed) const {
+  void keys(const YAML::Node& node, const std::string& path, config::Keys allowed) const {
     if (!node.IsMap()) fail(path.empty() ? "(top level)" : path, "must be a mapping");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      bool known = false;
-      std::string list;
-      for (const char* a : allowed) {
-        known = known || key == a;
-        list += list.empty() ? a : std::string(", ") + a;
-      }
-      if (!known) fail(join(path, key), "unknown key (expected one of: " + list + ")");
-    }
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    reject_unknown_keys(node, path, allowed, config::UnknownKey::kNameAndAllowed);
   }
 
   template <class T>
   void read(const YAML::Node& parent, const std::string& path, const char* key, T* out) const {
     const YAML::Node node = parent[key];
-    if (!node) return;
-    try {
-      *out = node.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(join(path, key), "wrong type");
-    }
+    if (node) *out = as<T>(node, join(path, key), "wrong type");
   }
 
   void read_vec3(const YAML::Node& parent, const std::string& path, const char* key,
                  Vec3* out) const {
     const YAML::Node node = parent[key];
     if (!node) return;
-    if (!node.IsSequence() || node.size() != 3)
-      fail(join(path, key), "must be a list of 3 numbers");
+    const std::string field = join(path, key);
+    if (!node.IsSequence() || node.size() != 3) fail(field, "must be a list of 3 numbers");
     for (int i = 0; i < 3; ++i) {
-      try {
-        (*out)[i] = node[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(join(path, key), "must be a list of 3 numbers");
-      }
+      (*out)[i] = as<double>(node[i], field, "must be a list of 3 numbers");
     }
   }
-
- private:
-  std::string origin_;
 };
 
 void read_timing(const Reader& r, const YAML::Node& n, const std::string& p, SensorTiming* t) {
@@ -98,7 +72,7 @@ void read_noise(const Reader& r, const YAML::Node& parent, const std::string& pa
 }
 
 const YAML::Node child(const Reader& r, const YAML::Node& parent, const std::string& path,
-                       const char* key, std::initializer_list<const char*> allowed) {
+                       const char* key, config::Keys allowed) {
   const YAML::Node n = parent[key];
   if (n) r.keys(n, Reader::join(path, key), allowed);
   return n;
@@ -315,15 +289,10 @@ SimConfig ideal_config() {
 }
 
 SimConfig parse_sim_config(const std::string& text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SimConfigError(origin + ": not valid YAML: " + e.what());
-  }
+  const Reader r(origin);
+  const YAML::Node root = r.parse(text);
   SimConfig c;
   if (root.IsNull()) return c;
-  const Reader r(origin);
   r.keys(root, "",
          {"control_rate_hz", "seed", "integrator", "actuators", "sensors", "turbulence", "wind_ned",
           "environment", "faults"});
@@ -351,11 +320,7 @@ SimConfig parse_sim_config(const std::string& text, const std::string& origin) {
 }
 
 SimConfig load_sim_config(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw SimConfigError(path + ": cannot open");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_sim_config(text.str(), path);
+  return parse_sim_config(config::read_text_file<SimConfigError>(path, "cannot open"), path);
 }
 
 }  // namespace helix::sim

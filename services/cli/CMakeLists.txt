@@ -11,6 +11,8 @@ add_executable(helix
   plan_remote_command.cpp
   controller_command.cpp
   estimator_command.cpp
+  flight_json.cpp
+  report_command.cpp
   launch_command.cpp)
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library

@@ -2,6 +2,8 @@
 // with their report and gains file, and the closed loop of section IV-B flown in-process on a
 // mission (libcore sim + controller, lock-step, no DDS) with the figures of section IV-C.
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -12,8 +14,12 @@
 #include "commands.hpp"
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
+#include "flight/flight_csv.hpp"
+#include "flight/gain_tuning.hpp"
+#include "flight_json.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
+#include "smoother/baselines.hpp"
 #include "smoother/mission_file.hpp"
 #include "smoother/sized_plan.hpp"
 #include "vehicle/vehicle_file.hpp"
@@ -39,8 +45,11 @@ struct ControllerOptions {
   std::string feedback = "truth";
   double settle_time = -1.0;  // < 0: 10 s with the estimator, 0 on the truth
   std::string estimator_config;
-  std::string trace;
+  std::string run_dir;
+  std::string cosine_support;       // s, or "largest"; empty: the mission file's
   std::vector<double> compensator;  // kp x y z heading, ki x y z heading
+  int flights = 40;                 // tune: closed-loop flights allowed
+  std::string design_from;          // gains: a gains file whose design options are reused
 };
 
 vehicle::VehicleParams load_vehicle(const std::string& path) {
@@ -68,7 +77,18 @@ double max_real(const std::vector<std::complex<double>>& l) {
 void run_gains(const ControllerOptions& o) {
   const vehicle::VehicleParams params = load_vehicle(o.vehicle);
   const library::MotionLibrary lib = load_library(o.library);
-  const ct::GainSchedule s = ct::design_gain_schedule(params, lib);
+  ct::GainDesignOptions design;
+  ct::CompensatorGains compensator;
+  if (!o.design_from.empty()) {
+    try {
+      const ct::GainSchedule from = ct::load_gain_schedule(o.design_from);
+      design = from.design;
+      compensator = from.compensator;
+    } catch (const ct::GainScheduleError& e) {
+      throw CliError(e.what());
+    }
+  }
+  const ct::GainSchedule s = ct::design_gain_schedule(params, lib, design, compensator);
   if (o.json) {
     nlohmann::ordered_json trims = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < s.gains.size(); ++i) {
@@ -113,33 +133,36 @@ void run_gains(const ControllerOptions& o) {
   }
 }
 
-// One row per trace sample: t, r, r*, y, y*, n, n*, u, mode (SI, rad).
-void write_trace(const std::vector<flight::TraceSample>& trace, const std::string& path) {
+void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path);
-  if (!f) throw CliError(path + ": cannot open for writing");
-  f << "t,n,e,d,n_goal,e_goal,d_goal";
-  for (const char* name : ct::kOutputNames) f << ',' << name;
-  for (const char* name : ct::kOutputNames) f << ',' << name << "_goal";
-  f << ",load_factor,load_factor_goal,a1,b1,theta0_mr,theta0_tr,mode\n";
-  f << std::setprecision(10);
-  for (const flight::TraceSample& s : trace) {
-    f << s.t << ',' << s.r_ned.x() << ',' << s.r_ned.y() << ',' << s.r_ned.z() << ','
-      << s.r_goal.x() << ',' << s.r_goal.y() << ',' << s.r_goal.z();
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y(i);
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y_goal(i);
-    f << ',' << s.load_factor << ',' << s.load_factor_goal << ',' << s.controls.a1 << ','
-      << s.controls.b1 << ',' << s.controls.theta0_mr << ',' << s.controls.theta0_tr << ','
-      << ct::to_string(s.mode) << '\n';
-  }
+  f << text;
+  if (!f) throw CliError(path + ": cannot write");
 }
 
-void run_fly(const ControllerOptions& o) {
-  const vehicle::VehicleParams params = load_vehicle(o.vehicle);
-  const library::MotionLibrary lib = load_library(o.library);
+// Everything a flight needs, from the command's options: vehicle, library, gains, plan, sim,
+// controller and flight options. Not copied or moved: the plan refers to the library.
+struct FlightSetup {
+  vehicle::VehicleParams params;
+  library::MotionLibrary lib;
   ct::GainSchedule gains;
+  sm::PlanOptions options;
+  sm::SizedPlan plan;
+  sim::SimConfig sim_config;
+  ct::ControllerConfig controller;
+  flight::FlightOptions flight;
+};
+
+std::unique_ptr<FlightSetup> setup_flight(const ControllerOptions& o) {
+  auto owned = std::make_unique<FlightSetup>();
+  FlightSetup& f = *owned;
+  f.params = load_vehicle(o.vehicle);
+  f.lib = load_library(o.library);
+  ct::GainSchedule& gains = f.gains;
+  const library::MotionLibrary& lib = f.lib;
+  const vehicle::VehicleParams& params = f.params;
   try {
     gains =
-        o.gains.empty() ? ct::design_gain_schedule(params, lib) : ct::load_gain_schedule(o.gains);
+        o.gains.empty() ? ct::design_gain_schedule(params, f.lib) : ct::load_gain_schedule(o.gains);
     ct::check_gains_match(gains, lib);
   } catch (const ct::GainScheduleError& e) {
     throw CliError(e.what());
@@ -159,11 +182,27 @@ void run_fly(const ControllerOptions& o) {
   } catch (const sm::MissionFileError& e) {
     throw CliError(e.what());
   }
-  sm::PlanOptions options = file.options;
+  sm::PlanOptions& options = f.options;
+  options = file.options;
   if (!o.mode.empty()) options.mode = sm::parse_mode(o.mode);
-  const sm::SizedPlan plan = sm::plan_sized(lib, file.mission(), options);
-  if (!plan.ok()) throw CliError(std::string("plan rejected: ") + plan.status.reason.data());
-  sim::SimConfig sim_config;
+  if (o.cosine_support == "largest") {
+    // The instant sequence's shortest hold: the paper's largest support (4.48 s there).
+    sm::PlanOptions instant = options;
+    instant.mode = sm::PlanningMode::kInstantSwitch;
+    const sm::SizedPlan p = sm::plan_sized(lib, file.mission(), instant);
+    if (!p.ok()) throw CliError(std::string("plan rejected: ") + p.status.reason.data());
+    options.cosine_support = sm::largest_cosine_support(p.smoother->primitives());
+  } else if (!o.cosine_support.empty()) {
+    char* end = nullptr;
+    options.cosine_support = std::strtod(o.cosine_support.c_str(), &end);
+    if (*end != '\0' || !(options.cosine_support > 0.0)) {
+      throw CliError("--cosine-support: expected a positive number of seconds or 'largest', got '" +
+                     o.cosine_support + "'");
+    }
+  }
+  f.plan = sm::plan_sized(lib, file.mission(), options);
+  if (!f.plan.ok()) throw CliError(std::string("plan rejected: ") + f.plan.status.reason.data());
+  sim::SimConfig& sim_config = f.sim_config;
   try {
     sim_config = sim::load_sim_config(o.sim_config);
   } catch (const sim::SimConfigError& e) {
@@ -173,12 +212,11 @@ void run_fly(const ControllerOptions& o) {
     sim_config.turbulence.enabled = false;
     sim_config.wind_ned.setZero();
   }
-  ct::ControllerConfig cc;
+  ct::ControllerConfig& cc = f.controller;
   cc.scheduling = o.scheduling == "interpolated" ? ct::GainScheduling::kInterpolated
                                                  : ct::GainScheduling::kArrivalTrim;
   cc.compensator = !o.no_compensator;
-  flight::FlightOptions fo;
-  fo.trace_decimation = o.trace.empty() ? 0 : 5;
+  flight::FlightOptions& fo = f.flight;
   fo.use_estimator = o.feedback == "estimate";
   fo.settle_time = o.settle_time >= 0.0 ? o.settle_time : (fo.use_estimator ? 10.0 : 0.0);
   if (!o.estimator_config.empty()) {
@@ -188,33 +226,79 @@ void run_fly(const ControllerOptions& o) {
       throw CliError(e.what());
     }
   }
+  return owned;
+}
+
+void run_fly(const ControllerOptions& o) {
+  const std::unique_ptr<FlightSetup> setup = setup_flight(o);
+  const FlightSetup& f = *setup;
+  const sm::SizedPlan& plan = f.plan;
+  const sm::PlanOptions& options = f.options;
+  const flight::FlightOptions& fo = f.flight;
   const flight::FlightResult r =
-      flight::fly_plan(params, lib, gains, sim_config, cc, plan.smoother->samples(),
-                       plan.smoother->primitives(), fo);
+      flight::fly_plan(f.params, f.lib, f.gains, f.sim_config, f.controller,
+                       plan.smoother->samples(), plan.smoother->primitives(), fo);
   if (!r.ok()) throw CliError(r.reason);
-  if (!o.trace.empty()) write_trace(r.trace, o.trace);
-  const flight::FlightMetrics& m = r.metrics;
-  nlohmann::ordered_json rms = nlohmann::ordered_json::object();
-  for (int i = 0; i < ct::kOutputs; ++i) {
-    rms[ct::kOutputNames[static_cast<std::size_t>(i)]] =
-        m.rms_output_error[static_cast<std::size_t>(i)];
+  RunDescription run;
+  run.plan = sm::to_string(options.mode);
+  run.noise = !o.quiet_sim;
+  run.feedback = o.feedback;
+  run.cosine_support =
+      options.mode == sm::PlanningMode::kCosineInterpolation ? options.cosine_support : 0.0;
+  run.n_max = fo.n_max;
+  run.plan_time = plan.smoother->total_time();
+  run.gains = o.gains;
+  run.source = "in-process lock-step";
+  nlohmann::ordered_json j = run_json(run);
+  j["metrics"] = metrics_json(r.metrics, fo.use_estimator);
+  if (!o.run_dir.empty()) {
+    std::filesystem::create_directories(o.run_dir);
+    write_text(o.run_dir + "/flight.csv", flight::write_flight_csv(r.samples));
+    write_text(o.run_dir + "/run.json", j.dump(1) + "\n");
   }
-  const nlohmann::ordered_json j = {{"mode", sm::to_string(options.mode)},
-                                    {"completed", m.completed},
-                                    {"diverged", m.diverged},
-                                    {"divergence", m.divergence},
-                                    {"flight_time", m.flight_time},
-                                    {"plan_time", plan.smoother->total_time()},
-                                    {"max_load_factor", m.max_load_factor},
-                                    {"max_load_factor_goal", m.max_load_factor_goal},
-                                    {"time_above_n_max", m.time_above_n_max},
-                                    {"rms_position_error", m.rms_position_error},
-                                    {"max_position_error", m.max_position_error},
-                                    {"rms_output_error", rms},
-                                    {"cost", m.cost},
-                                    {"feedback", o.feedback},
-                                    {"rms_estimate_position_error",
-                                     fo.use_estimator ? m.rms_estimate_position_error : 0.0}};
+  std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
+}
+
+// The weights of (63) tuned on the compatibilized plan of the mission (gain_tuning.hpp), then the
+// gains designed with them written to --out.
+void run_tune(const ControllerOptions& o) {
+  ControllerOptions compatibilized = o;
+  compatibilized.mode = "compatibilized";
+  const std::unique_ptr<FlightSetup> setup = setup_flight(compatibilized);
+  const FlightSetup& f = *setup;
+  flight::TuningOptions options;
+  options.max_flights = o.flights;
+  options.flight = f.flight;
+  const flight::TuningResult t = flight::tune_weights(
+      f.params, f.lib, f.gains.design, f.gains.compensator, f.sim_config, f.controller,
+      f.plan.smoother->samples(), f.plan.smoother->primitives(), options);
+  ct::GainDesignOptions design = f.gains.design;
+  design.weights = t.weights;
+  const ct::GainSchedule tuned =
+      ct::design_gain_schedule(f.params, f.lib, design, f.gains.compensator);
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  for (const flight::TuningTrial& trial : t.trials) {
+    trials.push_back({{"log10_multipliers", trial.log_multiplier}, {"objective", trial.objective}});
+  }
+  const nlohmann::ordered_json j = {{"flights", t.flights},
+                                    {"converged", t.converged},
+                                    {"groups", flight::kTuningGroupNames},
+                                    {"w_y_before", f.gains.design.weights.w_y},
+                                    {"w_y_after", t.weights.w_y},
+                                    {"w_u", t.weights.w_u},
+                                    {"objective_before", t.objective_before},
+                                    {"objective_after", t.objective_after},
+                                    {"before", metrics_json(t.before, f.flight.use_estimator)},
+                                    {"after", metrics_json(t.after, f.flight.use_estimator)},
+                                    {"trims_with_gains", tuned.converged()},
+                                    {"trials", trials}};
+  if (!o.out.empty()) {
+    try {
+      ct::save_gain_schedule(tuned, o.out);
+    } catch (const ct::GainScheduleError& e) {
+      throw CliError(e.what());
+    }
+  }
   std::cout << (o.json ? j.dump(1) : j.dump(2)) << '\n';
 }
 
@@ -233,6 +317,9 @@ void add_controller_command(CLI::App& app) {
   auto* gains = controller->add_subcommand("gains", "LQR output gains of every trim (eq 66)");
   common(gains);
   gains->add_option("--out", o->out, "Write the gains file here");
+  gains->add_option("--design-from", o->design_from,
+                    "Take the weights, design model and compensator of this gains file (e.g. "
+                    "tuned for another revision of the library)");
   gains->callback([o] { run_gains(*o); });
   auto* fly = controller->add_subcommand(
       "fly", "Fly a mission's plan in-process: sim + controller on the truth, lock-step");
@@ -251,12 +338,28 @@ void add_controller_command(CLI::App& app) {
   fly->add_option("--estimator-config", o->estimator_config, "Estimator configuration (YAML)");
   fly->add_option("--settle-time", o->settle_time,
                   "Seconds flown in trim hold before the plan (default 10 with the estimator)");
-  fly->add_option("--trace", o->trace, "Write the flight's trace (CSV, every 0.1 s) here");
+  fly->add_option("--run-dir", o->run_dir,
+                  "Write the flight here: flight.csv (every control period) and run.json");
+  fly->add_option("--cosine-support", o->cosine_support,
+                  "Support of (70)-(71) [s], or 'largest' (the shortest trim hold)");
   fly->add_option("--compensator", o->compensator,
                   "PI gains (67)-(68): kp along b1, b2, b3, heading, ki the same, kd b1, b2, b3")
       ->delimiter(',')
       ->expected(11);
   fly->callback([o] { run_fly(*o); });
+
+  auto* tune = controller->add_subcommand(
+      "tune", "Tune W_y of (63) on the mission's compatibilized plan (Nelder-Mead, in-process)");
+  common(tune);
+  tune->add_option("--gains", o->gains, "Starting gains file (default: the built-in weights)");
+  tune->add_option("--mission", o->mission, "Mission file (YAML)")->required();
+  tune->add_option("--sim-config", o->sim_config, "Simulator configuration")->capture_default_str();
+  tune->add_flag("--quiet", o->quiet_sim, "Tune without turbulence or wind");
+  tune->add_option("--feedback", o->feedback, "truth | estimate")
+      ->check(CLI::IsMember({"truth", "estimate"}));
+  tune->add_option("--flights", o->flights, "Closed-loop flights allowed")->capture_default_str();
+  tune->add_option("--out", o->out, "Write the tuned gains file here");
+  tune->callback([o] { run_tune(*o); });
 }
 
 }  // namespace helix::cli

@@ -1,6 +1,7 @@
 # GoogleTest unit tests, one folder per libcore module and one for services/convert (ctest
 # label: unit).
 set_property(DIRECTORY PROPERTY LABELS unit)
+add_subdirectory(config)
 add_subdirectory(kinematics)
 add_subdirectory(vehicle)
 add_subdirectory(library)
@@ -11,5 +12,6 @@ add_subdirectory(builder)
 add_subdirectory(estimator)
 add_subdirectory(estimate_convert)
 add_subdirectory(control)
+add_subdirectory(flight)
 add_subdirectory(convert)
 add_subdirectory(launch)
