@@ -24,5 +24,6 @@ void add_controller_command(CLI::App& app);           // controller_command.cpp
 void add_estimator_command(CLI::App& app);            // estimator_command.cpp
 void add_report_command(CLI::App& app);               // report_command.cpp
 void add_control_command(CLI::App& app);              // control_command.cpp
+void add_launch_command(CLI::App& app);               // launch_command.cpp
 
 }  // namespace helix::cli
