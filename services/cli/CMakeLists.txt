@@ -9,10 +9,11 @@ add_executable(helix
   library_remote_command.cpp
   plan_command.cpp
   controller_command.cpp
-  estimator_command.cpp)
+  estimator_command.cpp
+  record_command.cpp)
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library
-  helix_library_runner helix_convert helix_smoother helix_primitives helix_flight helix_evaluation
+  helix_library_runner helix_convert helix_smoother helix_primitives helix_flight helix_evaluation helix_recorder
   CLI11::CLI11 nlohmann_json::nlohmann_json helix_warnings)
 target_compile_definitions(helix PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}"
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")

@@ -22,5 +22,6 @@ void add_library_remote_commands(CLI::App& library);  // library_remote_command.
 void add_plan_command(CLI::App& app);                 // plan_command.cpp
 void add_controller_command(CLI::App& app);           // controller_command.cpp
 void add_estimator_command(CLI::App& app);            // estimator_command.cpp
+void add_record_command(CLI::App& app);               // record_command.cpp
 
 }  // namespace helix::cli

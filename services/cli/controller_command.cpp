@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "control/gain_schedule.hpp"
 #include "flight/closed_loop.hpp"
+#include "flight_csv.hpp"
 #include "library/library_file.hpp"
 #include "sim/sim_config.hpp"
 #include "smoother/mission_file.hpp"
@@ -113,23 +114,17 @@ void run_gains(const ControllerOptions& o) {
   }
 }
 
-// One row per trace sample: t, r, r*, y, y*, n, n*, u, mode (SI, rad).
+// One row per trace sample in the flight CSV (services/record/flight_csv.hpp): t, r, r*, y, y*,
+// n, n*, u, mode (SI, rad).
 void write_trace(const std::vector<flight::TraceSample>& trace, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw CliError(path + ": cannot open for writing");
-  f << "t,n,e,d,n_goal,e_goal,d_goal";
-  for (const char* name : ct::kOutputNames) f << ',' << name;
-  for (const char* name : ct::kOutputNames) f << ',' << name << "_goal";
-  f << ",load_factor,load_factor_goal,a1,b1,theta0_mr,theta0_tr,mode\n";
-  f << std::setprecision(10);
+  record::write_flight_header(f);
+  f << '\n' << std::setprecision(10);
   for (const flight::TraceSample& s : trace) {
-    f << s.t << ',' << s.r_ned.x() << ',' << s.r_ned.y() << ',' << s.r_ned.z() << ','
-      << s.r_goal.x() << ',' << s.r_goal.y() << ',' << s.r_goal.z();
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y(i);
-    for (int i = 0; i < ct::kOutputs; ++i) f << ',' << s.y_goal(i);
-    f << ',' << s.load_factor << ',' << s.load_factor_goal << ',' << s.controls.a1 << ','
-      << s.controls.b1 << ',' << s.controls.theta0_mr << ',' << s.controls.theta0_tr << ','
-      << ct::to_string(s.mode) << '\n';
+    record::write_flight_row(f, {s.t, s.r_ned, s.r_goal, s.y, s.y_goal, s.load_factor,
+                                 s.load_factor_goal, s.controls, ct::to_string(s.mode)});
+    f << '\n';
   }
 }
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   helix::cli::add_plan_command(app);
   helix::cli::add_controller_command(app);
   helix::cli::add_estimator_command(app);
+  helix::cli::add_record_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

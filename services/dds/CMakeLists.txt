@@ -6,7 +6,8 @@ add_library(helix_dds STATIC
   src/participant.cpp
   src/qos_profiles.cpp
   src/shutdown.cpp
-  src/topic_catalog.cpp)
+  src/topic_catalog.cpp
+  src/topic_tap.cpp)
 target_include_directories(helix_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(helix_dds PUBLIC helix_idl fastrtps fastcdr CLI11::CLI11 PRIVATE helix_warnings)
 target_compile_definitions(helix_dds

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -86,6 +87,13 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
+// When a sample was written (the writer's source timestamp) and received by this reader's
+// participant: ns since the UNIX epoch, UTC wall clock.
+struct SampleTimes {
+  std::int64_t source_ns = 0;
+  std::int64_t reception_ns = 0;
+};
+
 template <class PubSubType>
 class Reader {
  public:
@@ -99,24 +107,34 @@ class Reader {
       : Reader(participant, topic_name, reader_profile(topic_class)) {}
 
   Reader(Participant& participant, const std::string& topic_name, const std::string& profile)
+      : Reader(participant, topic_name, participant.reader_qos(profile),
+               "profile '" + profile + "'") {}
+
+  // Explicit QoS (e.g. a profile's with a deeper history); `what` names it in errors.
+  Reader(Participant& participant, const std::string& topic_name,
+         const eprosima::fastdds::dds::DataReaderQos& qos, const std::string& what = "its QoS")
       : participant_(participant) {
     auto& topic = participant.topic<PubSubType>(topic_name);
-    reader_ = participant.subscriber().create_datareader(&topic, participant.reader_qos(profile));
+    reader_ = participant.subscriber().create_datareader(&topic, qos);
     if (reader_ == nullptr) {
-      throw DdsError("could not create a reader on '" + topic_name + "' with profile '" + profile +
-                     "'");
+      throw DdsError("could not create a reader on '" + topic_name + "' with " + what);
     }
   }
   ~Reader() { participant_.subscriber().delete_datareader(reader_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  // Takes the next valid sample, if any, without blocking.
-  bool take(Sample& sample) {
+  // Takes the next valid sample, if any, without blocking; `times`, if given, receives when it
+  // was written and received.
+  bool take(Sample& sample, SampleTimes* times = nullptr) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
+        if (times != nullptr) {
+          times->source_ns = info.source_timestamp.to_ns();
+          times->reception_ns = info.reception_timestamp.to_ns();
+        }
         return true;
       }
     }
@@ -139,6 +157,8 @@ class Reader {
                                          static_cast<uint32_t>(left.count() % 1000000000)));
     }
   }
+
+  eprosima::fastdds::dds::DataReader& native() { return *reader_; }
 
   int matched() const {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;

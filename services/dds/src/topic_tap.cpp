@@ -1,0 +1,165 @@
+#include "helix_dds/topic_tap.hpp"
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string_view>
+#include <thread>
+
+#include "controlPubSubTypes.h"
+#include "healthPubSubTypes.h"
+#include "helix_dds/cdr.hpp"
+#include "helix_dds/endpoints.hpp"
+#include "helix_dds/errors.hpp"
+#include "libraryPubSubTypes.h"
+#include "planningPubSubTypes.h"
+#include "simPubSubTypes.h"
+#include "vehiclePubSubTypes.h"
+
+namespace helix::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+struct TopicTaps::Tap {
+  virtual ~Tap() = default;
+  // The next valid sample of the tap's topic as CDR; false when none is waiting.
+  virtual bool take(std::vector<std::uint8_t>& cdr, SampleTimes& times, bool& encode_failed) = 0;
+  virtual fdds::DataReader& native() = 0;
+};
+
+namespace {
+
+fdds::DataReaderQos tap_qos(Participant& participant, const TopicInfo& info) {
+  fdds::DataReaderQos qos = participant.reader_qos(reader_profile(info.topic_class));
+  if (qos.history().kind == fdds::KEEP_LAST_HISTORY_QOS && qos.history().depth < kTapHistoryDepth) {
+    qos.history().depth = kTapHistoryDepth;
+    auto& limits = qos.resource_limits();
+    limits.max_samples_per_instance = kTapHistoryDepth;
+    if (limits.max_instances > 0) {
+      limits.max_samples = limits.max_instances * kTapHistoryDepth;
+    }
+  }
+  return qos;
+}
+
+template <class PubSubType>
+class TypedTap final : public TopicTaps::Tap {
+ public:
+  TypedTap(Participant& participant, const TopicInfo& info, const std::string& vehicle_id)
+      : reader_(participant, std::string(info.name), tap_qos(participant, info),
+                std::string(profile_base(info.topic_class)) + " QoS with a deeper history"),
+        vehicle_id_(info.key == "vehicle_id" ? vehicle_id : std::string()) {}
+
+  bool take(std::vector<std::uint8_t>& cdr, SampleTimes& times, bool& encode_failed) override {
+    while (reader_.take(sample_, &times)) {
+      if constexpr (requires { sample_.vehicle_id(); }) {
+        if (!vehicle_id_.empty() && sample_.vehicle_id().to_string() != vehicle_id_) {
+          continue;
+        }
+      }
+      encode_failed = !encode<PubSubType>(sample_, cdr);
+      return true;
+    }
+    return false;
+  }
+  fdds::DataReader& native() override { return reader_.native(); }
+
+ private:
+  Reader<PubSubType> reader_;
+  typename PubSubType::type sample_;
+  std::string vehicle_id_;
+};
+
+using TapFactory = std::unique_ptr<TopicTaps::Tap> (*)(Participant&, const TopicInfo&,
+                                                       const std::string&);
+
+template <class PubSubType>
+std::unique_ptr<TopicTaps::Tap> make_tap(Participant& p, const TopicInfo& info,
+                                         const std::string& vehicle_id) {
+  return std::make_unique<TypedTap<PubSubType>>(p, info, vehicle_id);
+}
+
+struct TypeEntry {
+  std::string_view type;
+  TapFactory make;
+};
+
+// Every type of the catalog (topic_catalog.cpp) with its generated PubSubType.
+constexpr TypeEntry kTypes[] = {
+    {"helix::MotionLibrary", make_tap<helix::MotionLibraryPubSubType>},
+    {"helix::PrimitiveRequest", make_tap<helix::PrimitiveRequestPubSubType>},
+    {"helix::PrimitiveReply", make_tap<helix::PrimitiveReplyPubSubType>},
+    {"helix::PathRequest", make_tap<helix::PathRequestPubSubType>},
+    {"helix::PlannedTrajectory", make_tap<helix::PlannedTrajectoryPubSubType>},
+    {"helix::VehicleState", make_tap<helix::VehicleStatePubSubType>},
+    {"helix::ImuSample", make_tap<helix::ImuSamplePubSubType>},
+    {"helix::GnssSample", make_tap<helix::GnssSamplePubSubType>},
+    {"helix::HeadingSample", make_tap<helix::HeadingSamplePubSubType>},
+    {"helix::AirDataSample", make_tap<helix::AirDataSamplePubSubType>},
+    {"helix::StateEstimate", make_tap<helix::StateEstimatePubSubType>},
+    {"helix::ActuatorCommand", make_tap<helix::ActuatorCommandPubSubType>},
+    {"helix::ControlModeRequest", make_tap<helix::ControlModeRequestPubSubType>},
+    {"helix::TrackingStatus", make_tap<helix::TrackingStatusPubSubType>},
+    {"helix::SimClock", make_tap<helix::SimClockPubSubType>},
+    {"helix::Health", make_tap<helix::HealthPubSubType>},
+};
+
+}  // namespace
+
+struct TopicTaps::Waiter {
+  fdds::WaitSet wait_set;
+};
+
+TopicTaps::TopicTaps(Participant& participant, std::span<const TopicInfo> topics,
+                     const std::string& vehicle_id)
+    : waiter_(std::make_unique<Waiter>()) {
+  for (const TopicInfo& info : topics) {
+    TapFactory make = nullptr;
+    for (const TypeEntry& e : kTypes) {
+      if (e.type == info.type) make = e.make;
+    }
+    if (make == nullptr) {
+      throw DdsError("no tap for type '" + std::string(info.type) + "' of topic '" +
+                     std::string(info.name) + "'");
+    }
+    taps_.push_back(make(participant, info, vehicle_id));
+    fdds::StatusCondition& condition = taps_.back()->native().get_statuscondition();
+    condition.set_enabled_statuses(fdds::StatusMask::data_available());
+    waiter_->wait_set.attach_condition(condition);
+  }
+}
+
+TopicTaps::~TopicTaps() {
+  for (auto& tap : taps_) {
+    waiter_->wait_set.detach_condition(tap->native().get_statuscondition());
+  }
+}
+
+std::size_t TopicTaps::drain(std::chrono::milliseconds timeout,
+                             const std::function<void(const TappedSample&)>& sink) {
+  fdds::ConditionSeq active;
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+  waiter_->wait_set.wait(active,
+                         eprosima::fastrtps::Duration_t(static_cast<int32_t>(ns / 1000000000),
+                                                        static_cast<uint32_t>(ns % 1000000000)));
+  std::size_t count = 0;
+  std::vector<std::uint8_t> cdr;
+  for (std::size_t i = 0; i < taps_.size(); ++i) {
+    SampleTimes times;
+    bool encode_failed = false;
+    while (taps_[i]->take(cdr, times, encode_failed)) {
+      if (encode_failed) {
+        ++encode_failures_;
+        continue;
+      }
+      sink(TappedSample{i, times.source_ns, times.reception_ns, cdr});
+      ++count;
+    }
+  }
+  if (count == 0 && !active.empty()) {
+    // Woken without a sample (e.g. only samples of other vehicles): do not spin.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return count;
+}
+
+}  // namespace helix::dds

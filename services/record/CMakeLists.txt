@@ -1,0 +1,14 @@
+# Recording every topic of a run (docs/recording.md): the file format (pure bytes in and out,
+# unit-tested in tests/unit/record), the flight CSV shared with `helix controller fly --trace`,
+# the recorder (DDS taps -> file) and the export of a recording to CSV; `helix record` uses them.
+add_library(helix_recording STATIC recording_format.cpp)
+target_include_directories(helix_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_recording PRIVATE helix_warnings)
+
+add_library(helix_flight_csv STATIC flight_csv.cpp)
+target_include_directories(helix_flight_csv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helix_flight_csv PUBLIC helix_control PRIVATE helix_warnings)
+
+add_library(helix_recorder STATIC recorder.cpp recording_export.cpp)
+target_link_libraries(helix_recorder PUBLIC helix_recording helix_flight_csv helix_dds
+  helix_vehicle_convert PRIVATE helix_warnings)

@@ -1,0 +1,110 @@
+#include "recorder.hpp"
+
+#include <chrono>
+
+#include "common.h"
+#include "helix_dds/errors.hpp"
+#include "helix_dds/health_reporter.hpp"
+#include "helix_dds/shutdown.hpp"
+#include "helix_dds/topic_catalog.hpp"
+#include "helix_dds/topic_tap.hpp"
+#include "helix_dds/wall_clock.hpp"
+#include "recording_format.hpp"
+
+namespace helix::record {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<dds::TopicInfo> selected_topics(const std::vector<std::string>& names) {
+  std::vector<dds::TopicInfo> topics;
+  if (names.empty()) {
+    const auto all = dds::topic_catalog();
+    topics.assign(all.begin(), all.end());
+    return topics;
+  }
+  const std::string prefix = helix::TOPIC_PREFIX;
+  for (const std::string& name : names) {
+    const std::string full = name.rfind(prefix, 0) == 0 ? name : prefix + name;
+    topics.push_back(dds::topic_info(full));  // DdsError naming an unknown topic
+  }
+  return topics;
+}
+
+std::int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) {
+  dds::block_shutdown_signals();
+  RecorderResult result;
+  std::vector<dds::TopicInfo> topics;
+  try {
+    topics = selected_topics(options.topics);
+  } catch (const dds::DdsError& e) {
+    result.reason = e.what();
+    return result;
+  }
+  RecordingHeader header;
+  header.start_ns = wall_ns();
+  header.domain_id = static_cast<std::uint32_t>(options.participant.domain_id);
+  for (const dds::TopicInfo& t : topics) {
+    header.topics.push_back({std::string(t.name), std::string(t.type), helix::SCHEMA_VERSION});
+    result.topics.emplace_back(t.name);
+  }
+  result.counts.assign(topics.size(), 0);
+  RecordingWriter writer(options.out, header);
+  if (!writer.ok()) {
+    result.reason = writer.reason;
+    return result;
+  }
+  dds::Participant participant(options.participant);
+  dds::TopicTaps taps(participant, topics, options.vehicle_id);
+  dds::HealthReporter health(
+      participant,
+      "helix-record/" + (options.vehicle_id.empty() ? std::string("all") : options.vehicle_id),
+      options.vehicle_id);
+  health.set_state(helix::HEALTH_STATE_OK);
+  log << "recording " << topics.size() << " topics to " << options.out << std::endl;
+
+  const auto started = Clock::now();
+  auto last_flush = started;
+  const auto flush_period = std::chrono::duration<double>(options.flush_period);
+  const auto sink = [&](const dds::TappedSample& s) {
+    if (writer.append(static_cast<std::uint32_t>(s.topic), s.reception_ns, s.source_ns, s.cdr)) {
+      ++result.counts[s.topic];
+      ++result.records;
+    }
+  };
+  while (writer.ok() && !dds::wait_for_shutdown(std::chrono::milliseconds(0))) {
+    const auto now = Clock::now();
+    if (options.duration > 0.0 &&
+        std::chrono::duration<double>(now - started).count() >= options.duration) {
+      break;
+    }
+    taps.drain(std::chrono::milliseconds(20), sink);
+    if (Clock::now() - last_flush >= flush_period) {
+      writer.flush();
+      last_flush = Clock::now();
+    }
+  }
+  taps.drain(std::chrono::milliseconds(0), sink);  // what arrived meanwhile
+  writer.close();
+  result.wall_time = std::chrono::duration<double>(Clock::now() - started).count();
+  result.bytes = writer.bytes_written();
+  result.encode_failures = taps.encode_failures();
+  if (!writer.ok()) {
+    result.reason = writer.reason;
+    health.set_state(helix::HEALTH_STATE_ERROR, writer.reason);
+  } else {
+    health.set_state(helix::HEALTH_STATE_STOPPING);
+  }
+  return result;
+}
+
+}  // namespace helix::record

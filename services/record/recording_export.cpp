@@ -1,0 +1,385 @@
+#include "recording_export.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "common_convert.hpp"
+#include "control.h"
+#include "controlPubSubTypes.h"
+#include "flight_csv.hpp"
+#include "helix_dds/cdr.hpp"
+#include "planning.h"
+#include "planningPubSubTypes.h"
+#include "vehicle.h"
+#include "vehiclePubSubTypes.h"
+#include "vehicle_convert.hpp"
+
+namespace helix::record {
+
+namespace {
+
+RecordingInfo read_info(RecordingReader& reader) {
+  RecordingInfo info;
+  info.header = reader.header();
+  for (const RecordingTopic& t : info.header.topics) {
+    TopicSummary s;
+    s.topic = t;
+    info.topics.push_back(s);
+  }
+  Record r;
+  while (reader.next(r)) {
+    TopicSummary& s = info.topics[r.topic];
+    if (s.count == 0) s.first_ns = r.receive_ns;
+    s.last_ns = r.receive_ns;
+    ++s.count;
+    s.bytes += r.payload.size();
+    if (info.records == 0) info.first_ns = r.receive_ns;
+    info.first_ns = std::min(info.first_ns, r.receive_ns);
+    info.last_ns = std::max(info.last_ns, r.receive_ns);
+    ++info.records;
+  }
+  info.warning = reader.warning;
+  return info;
+}
+
+double seconds(const helix::Time& t) { return t.sec() + t.nanosec() * 1e-9; }
+
+const char* mode_name(helix::ControlMode mode) {
+  switch (mode) {
+    case helix::CONTROL_MODE_IDLE:
+      return "idle";
+    case helix::CONTROL_MODE_MANUAL:
+      return "manual";
+    case helix::CONTROL_MODE_TRIM_HOLD:
+      return "trim_hold";
+    case helix::CONTROL_MODE_TRACKING:
+      return "tracking";
+    case helix::CONTROL_MODE_FAILSAFE:
+      return "failsafe";
+  }
+  return "unknown";
+}
+
+control::OutputVector outputs(const helix::TrackingOutputs& y) {
+  control::OutputVector v;
+  v << y.speed(), y.v_body_y(), y.climb_rate(), y.p(), y.q(), y.turn_rate(), y.phi(), y.theta();
+  return v;
+}
+
+// A decoded topic: its samples (schema version and vehicle checked later) and receive times.
+template <class PubSubType>
+struct Decoded {
+  explicit Decoded(std::string topic) : name(std::move(topic)) {}
+  std::string name;
+  std::vector<typename PubSubType::type> samples;
+  std::vector<std::int64_t> receive_ns;
+  std::uint64_t undecodable = 0, other_schema = 0;
+
+  void add(const Record& r) {
+    typename PubSubType::type s;
+    if (!dds::decode<PubSubType>(r.payload, s)) {
+      ++undecodable;
+    } else if (s.schema_version() != helix::SCHEMA_VERSION) {
+      ++other_schema;
+    } else {
+      samples.push_back(std::move(s));
+      receive_ns.push_back(r.receive_ns);
+    }
+  }
+  void report(std::vector<std::string>& warnings) const {
+    if (undecodable > 0) {
+      warnings.push_back(name + ": " + std::to_string(undecodable) + " samples not decodable");
+    }
+    if (other_schema > 0) {
+      warnings.push_back(name + ": " + std::to_string(other_schema) +
+                         " samples of another schema version skipped");
+    }
+  }
+};
+
+class Csv {
+ public:
+  Csv(const std::filesystem::path& path, const std::string& header) : path_(path.string()) {
+    out_.open(path_);
+    out_ << header << '\n' << std::setprecision(17);
+  }
+  std::ofstream& row() {
+    ++rows_;
+    return out_;
+  }
+  ExportedFile close() {
+    out_.close();
+    return {path_, rows_};
+  }
+  bool ok() const { return static_cast<bool>(out_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::uint64_t rows_ = 0;
+};
+
+void put(std::ostream& o, const helix::Vec3& v) {
+  o << ',' << v.x() << ',' << v.y() << ',' << v.z();
+}
+void put(std::ostream& o, const helix::Controls& u) {
+  o << ',' << u.a1() << ',' << u.b1() << ',' << u.theta0_mr() << ',' << u.theta0_tr();
+}
+void put(std::ostream& o, const helix::Euler321& a) {
+  o << ',' << a.phi() << ',' << a.theta() << ',' << a.psi();
+}
+void put(std::ostream& o, const helix::TrackingOutputs& y) {
+  const control::OutputVector v = outputs(y);
+  for (int i = 0; i < control::kOutputs; ++i) o << ',' << v(i);
+}
+std::string columns(const std::string& prefix, const std::string& suffix) {
+  std::string s;
+  for (const char* name : control::kOutputNames) s += ',' + prefix + name + suffix;
+  return s;
+}
+
+template <class Sample>
+bool of_vehicle(const Sample& s, const std::string& vehicle_id) {
+  return s.vehicle_id().to_string() == vehicle_id;
+}
+
+}  // namespace
+
+RecordingInfo recording_info(const std::string& path) {
+  RecordingReader reader(path);
+  if (!reader.ok()) {
+    RecordingInfo info;
+    info.reason = reader.reason;
+    return info;
+  }
+  return read_info(reader);
+}
+
+ExportResult export_recording(const std::string& path, const std::string& out_dir,
+                              const std::string& vehicle_id) {
+  ExportResult result;
+  RecordingReader reader(path);
+  if (!reader.ok()) {
+    result.reason = reader.reason;
+    return result;
+  }
+  Decoded<helix::VehicleStatePubSubType> states{helix::TOPIC_VEHICLE_STATE};
+  Decoded<helix::StateEstimatePubSubType> estimates{helix::TOPIC_STATE_ESTIMATE};
+  Decoded<helix::TrackingStatusPubSubType> statuses{helix::TOPIC_TRACKING_STATUS};
+  Decoded<helix::ActuatorCommandPubSubType> commands{helix::TOPIC_ACTUATOR_COMMAND};
+  Decoded<helix::PlannedTrajectoryPubSubType> plans{helix::TOPIC_PLANNED_TRAJECTORY};
+  // Topic index -> decoder, for the topics recorded with this helix's type and schema version.
+  std::map<std::uint32_t, std::function<void(const Record&)>> decoders;
+  const auto& topics = reader.header().topics;
+  auto wire = [&](auto& decoded, const char* type) {
+    for (std::uint32_t i = 0; i < topics.size(); ++i) {
+      if (topics[i].name != decoded.name) continue;
+      if (topics[i].type != type || topics[i].schema_version != helix::SCHEMA_VERSION) {
+        result.warnings.push_back(decoded.name + ": recorded as " + topics[i].type +
+                                  " schema version " + std::to_string(topics[i].schema_version) +
+                                  ", this helix reads " + type + " version " +
+                                  std::to_string(helix::SCHEMA_VERSION) + ": not exported");
+      } else {
+        decoders[i] = [&decoded](const Record& r) { decoded.add(r); };
+      }
+    }
+  };
+  wire(states, "helix::VehicleState");
+  wire(estimates, "helix::StateEstimate");
+  wire(statuses, "helix::TrackingStatus");
+  wire(commands, "helix::ActuatorCommand");
+  wire(plans, "helix::PlannedTrajectory");
+  Record r;
+  while (reader.next(r)) {
+    if (auto it = decoders.find(r.topic); it != decoders.end()) it->second(r);
+  }
+  if (!reader.warning.empty()) result.warnings.push_back(reader.warning);
+  states.report(result.warnings);
+  estimates.report(result.warnings);
+  statuses.report(result.warnings);
+  commands.report(result.warnings);
+  plans.report(result.warnings);
+
+  result.vehicle_id = vehicle_id;
+  if (vehicle_id.empty()) {
+    std::set<std::string> ids;
+    for (const auto& s : states.samples) ids.insert(s.vehicle_id().to_string());
+    for (const auto& s : statuses.samples) ids.insert(s.vehicle_id().to_string());
+    if (ids.size() > 1) {
+      std::string list;
+      for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;
+      result.reason =
+          path + ": samples of several vehicles (" + list + "): choose one with --vehicle-id";
+      return result;
+    }
+    if (ids.empty()) {
+      result.reason = path + ": no vehicle_state or tracking_status sample to export";
+      return result;
+    }
+    result.vehicle_id = *ids.begin();
+  }
+  const std::string& id = result.vehicle_id;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    result.reason = out_dir + ": cannot create the directory: " + ec.message();
+    return result;
+  }
+  const std::filesystem::path dir(out_dir);
+  const double start = reader.header().start_ns * 1e-9;
+  auto receive_time = [start](std::int64_t ns) { return ns * 1e-9 - start; };
+
+  Csv vs(dir / "vehicle_state.csv",
+         "t,sim_step,n,e,d,v_n,v_e,v_d,v_body_x,v_body_y,v_body_z,p,q,r,phi,theta,psi,a1,b1,"
+         "theta0_mr,theta0_tr,load_factor,wind_n,wind_e,wind_d,receive_time");
+  // Truth per sim step: the first sample of each step (a repeated step is a second run).
+  std::map<std::uint64_t, const helix::VehicleState*> truth;
+  std::uint64_t repeated = 0;
+  for (std::size_t i = 0; i < states.samples.size(); ++i) {
+    const auto& s = states.samples[i];
+    if (!of_vehicle(s, id)) continue;
+    auto& o = vs.row();
+    o << seconds(s.stamp()) << ',' << s.sim_step();
+    put(o, s.r_ned());
+    put(o, s.v_ned());
+    put(o, s.v_body());
+    put(o, s.omega_body());
+    put(o, s.attitude());
+    put(o, s.controls());
+    o << ',' << s.load_factor();
+    put(o, s.wind_ned());
+    o << ',' << receive_time(states.receive_ns[i]) << '\n';
+    if (!truth.emplace(s.sim_step(), &s).second) ++repeated;
+  }
+  if (repeated > 0) {
+    result.warnings.push_back(std::string(helix::TOPIC_VEHICLE_STATE) + ": " +
+                              std::to_string(repeated) +
+                              " sim steps recorded twice (several runs?): flight.csv joins the "
+                              "first");
+  }
+
+  Csv se(dir / "state_estimate.csv",
+         "t,sim_step,status,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,load_factor,wind_n,wind_e,"
+         "wind_d,receive_time");
+  std::map<std::uint64_t, const helix::StateEstimate*> estimate_at;
+  for (std::size_t i = 0; i < estimates.samples.size(); ++i) {
+    const auto& s = estimates.samples[i];
+    if (!of_vehicle(s, id)) continue;
+    auto& o = se.row();
+    o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << static_cast<int>(s.status());
+    put(o, s.r_ned());
+    put(o, s.v_ned());
+    put(o, s.omega_body());
+    put(o, s.attitude());
+    o << ',' << s.load_factor();
+    put(o, s.wind_ned());
+    o << ',' << receive_time(estimates.receive_ns[i]) << '\n';
+    estimate_at.emplace(s.sim_step(), &s);
+  }
+
+  Csv ts(dir / "tracking_status.csv",
+         "t,sim_step,mode,trajectory_request_id,trajectory_complete" + columns("", "") +
+             columns("", "_goal") +
+             ",error_n,error_e,error_d,chi_error,goal_t,load_factor,"
+             "load_factor_goal,a1,b1,theta0_mr,theta0_tr,a1_goal,b1_goal,theta0_mr_goal,"
+             "theta0_tr_goal,receive_time");
+  std::ostringstream flight_head;  // the trace columns, then the sim step and the goal controls
+  write_flight_header(flight_head);
+  Csv flight(dir / "flight.csv",
+             flight_head.str() + ",sim_step,a1_goal,b1_goal,theta0_mr_goal,theta0_tr_goal");
+  std::uint64_t unjoined = 0;
+  for (std::size_t i = 0; i < statuses.samples.size(); ++i) {
+    const auto& s = statuses.samples[i];
+    if (!of_vehicle(s, id)) continue;
+    auto& o = ts.row();
+    o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode()) << ','
+      << s.trajectory_request_id() << ',' << (s.trajectory_complete() ? 1 : 0);
+    put(o, s.outputs());
+    put(o, s.outputs_goal());
+    put(o, s.r_ned_error());
+    o << ',' << s.chi_error() << ',' << s.goal_t() << ',' << s.load_factor() << ','
+      << s.load_factor_goal();
+    put(o, s.controls());
+    put(o, s.controls_goal());
+    o << ',' << receive_time(statuses.receive_ns[i]) << '\n';
+
+    const auto t = truth.find(s.sim_step());
+    if (t == truth.end()) {
+      ++unjoined;
+      continue;
+    }
+    const sim::Truth x = convert::from_idl(*t->second);
+    // r* = r - (r - r*): r of the feedback the controller used (the estimate of that step, else
+    // the truth: truth feedback).
+    const auto e = estimate_at.find(s.sim_step());
+    const kinematics::Vec3<double> r_feedback =
+        e != estimate_at.end() ? convert::from_idl(e->second->r_ned()) : x.state.r_ned;
+    FlightRow row;
+    row.t = x.time;
+    row.r_ned = x.state.r_ned;
+    row.r_goal = r_feedback - convert::from_idl(s.r_ned_error());
+    row.y = control::tracking_outputs(x.state.v_body, x.state.omega_body, x.state.attitude,
+                                      control::speed_direction(x.state.v_body));
+    row.y_goal = outputs(s.outputs_goal());
+    row.load_factor = x.load_factor;
+    row.load_factor_goal = s.load_factor_goal();
+    row.controls = convert::from_idl(s.controls());
+    row.mode = mode_name(s.control_mode());
+    auto& f = flight.row();
+    write_flight_row(f, row);
+    f << ',' << s.sim_step();
+    put(f, s.controls_goal());
+    f << '\n';
+  }
+  if (unjoined > 0) {
+    result.warnings.push_back(std::string(helix::TOPIC_TRACKING_STATUS) + ": " +
+                              std::to_string(unjoined) +
+                              " samples without the vehicle_state of their sim step: not in "
+                              "flight.csv");
+  }
+
+  Csv ac(dir / "actuator_command.csv", "t,sim_step,mode,a1,b1,theta0_mr,theta0_tr,receive_time");
+  for (std::size_t i = 0; i < commands.samples.size(); ++i) {
+    const auto& s = commands.samples[i];
+    if (!of_vehicle(s, id)) continue;
+    auto& o = ac.row();
+    o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode());
+    put(o, s.controls());
+    o << ',' << receive_time(commands.receive_ns[i]) << '\n';
+  }
+
+  Csv pt(dir / "planned_trajectory.csv",
+         "request_id,status,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
+         "theta0_mr,theta0_tr,load_factor,primitive_index");
+  for (const auto& p : plans.samples) {
+    if (!of_vehicle(p, id)) continue;
+    for (const helix::GoalSample& g : p.samples()) {
+      auto& o = pt.row();
+      o << p.request_id() << ',' << static_cast<int>(p.status()) << ','
+        << static_cast<int>(p.planning_mode()) << ',' << g.t();
+      put(o, g.r_ned());
+      put(o, g.v_ned());
+      put(o, g.omega_body());
+      put(o, g.attitude());
+      put(o, g.controls());
+      o << ',' << g.load_factor() << ',' << g.primitive_index() << '\n';
+    }
+  }
+  for (Csv* c : {&vs, &se, &ts, &ac, &pt, &flight}) {
+    if (!c->ok()) {
+      result.reason = c->path() + ": cannot write";
+      return result;
+    }
+    result.files.push_back(c->close());
+  }
+  return result;
+}
+
+}  // namespace helix::record
