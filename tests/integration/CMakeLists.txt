@@ -69,3 +69,15 @@ target_compile_definitions(helix_test_estimator_service PRIVATE
 add_dependencies(helix_test_estimator_service helix-sim helix-estimator helix_estimator_probe)
 gtest_discover_tests(helix_test_estimator_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300
   LABELS integration)
+
+# helix record: a lock-step run recorded and exported, SIGINT and SIGKILL (domains 180-182).
+add_executable(helix_test_record_service record_test.cpp)
+target_link_libraries(helix_test_record_service PRIVATE helix_test_support GTest::gtest_main
+  helix_warnings)
+target_compile_definitions(helix_test_record_service PRIVATE
+  HELIX_CLI_PATH="$<TARGET_FILE:helix>"
+  HELIX_SIM_PATH="$<TARGET_FILE:helix-sim>"
+  HELIX_SIM_DRIVER_PATH="$<TARGET_FILE:helix_sim_driver>")
+add_dependencies(helix_test_record_service helix helix-sim helix_sim_driver)
+gtest_discover_tests(helix_test_record_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
+  LABELS integration)

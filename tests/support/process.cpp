@@ -79,9 +79,11 @@ int Process::wait(std::chrono::milliseconds timeout) {
   return status_;
 }
 
-void Process::terminate() {
+void Process::terminate() { signal(SIGTERM); }
+
+void Process::signal(int sig) {
   if (!exited_ && pid_ > 0) {
-    kill(pid_, SIGTERM);
+    kill(pid_, sig);
   }
 }
 

@@ -22,6 +22,8 @@ class Process {
   int wait(std::chrono::milliseconds timeout);
   // Sends SIGTERM.
   void terminate();
+  // Sends `sig` (SIGINT, SIGKILL, ...).
+  void signal(int sig);
   // Everything the process printed so far (stdout and stderr).
   std::string output() const;
   // Waits until the output contains `text`; false on timeout or process exit.
