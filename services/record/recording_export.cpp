@@ -1,6 +1,7 @@
 #include "recording_export.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -143,6 +144,23 @@ std::string columns(const std::string& prefix, const std::string& suffix) {
   std::string s;
   for (const char* name : control::kOutputNames) s += ',' + prefix + name + suffix;
   return s;
+}
+
+// y of a state estimate (its rates and angles are what the controller's y copies).
+control::OutputVector estimate_outputs(const helix::StateEstimate& e) {
+  const kinematics::Vec3<double> v_body = convert::from_idl(e.v_body());
+  return control::tracking_outputs(v_body, convert::from_idl(e.omega_body()),
+                                   convert::from_idl(e.attitude()),
+                                   control::speed_direction(v_body));
+}
+
+// How far y is from the y a TrackingStatus carries, on p, q, phi, theta (copied from the feedback
+// unchanged, unlike the speed, taken along the goal's direction).
+double feedback_distance(const control::OutputVector& y, const helix::TrackingOutputs& status) {
+  const control::OutputVector s = outputs(status);
+  double d = 0.0;
+  for (int i : {3, 4, 6, 7}) d += std::abs(y(i) - s(i));
+  return d;
 }
 
 template <class Sample>
@@ -292,8 +310,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
              "theta0_tr_goal,receive_time");
   std::ostringstream flight_head;  // the trace columns, then the sim step and the goal controls
   write_flight_header(flight_head);
-  Csv flight(dir / "flight.csv",
-             flight_head.str() + ",sim_step,a1_goal,b1_goal,theta0_mr_goal,theta0_tr_goal");
+  Csv flight(
+      dir / "flight.csv",
+      flight_head.str() + ",sim_step,a1_goal,b1_goal,theta0_mr_goal,theta0_tr_goal,feedback");
   std::uint64_t unjoined = 0;
   for (std::size_t i = 0; i < statuses.samples.size(); ++i) {
     const auto& s = statuses.samples[i];
@@ -316,17 +335,22 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
       continue;
     }
     const sim::Truth x = convert::from_idl(*t->second);
-    // r* = r - (r - r*): r of the feedback the controller used (the estimate of that step, else
-    // the truth: truth feedback).
+    const control::OutputVector y_truth =
+        control::tracking_outputs(x.state.v_body, x.state.omega_body, x.state.attitude,
+                                  control::speed_direction(x.state.v_body));
+    // r* = r - (r - r*) with r of the feedback the controller used: the step's estimate when the
+    // status's y matches it better than the truth's, else the truth (truth feedback).
     const auto e = estimate_at.find(s.sim_step());
+    const bool on_estimate =
+        e != estimate_at.end() && feedback_distance(estimate_outputs(*e->second), s.outputs()) <
+                                      feedback_distance(y_truth, s.outputs());
     const kinematics::Vec3<double> r_feedback =
-        e != estimate_at.end() ? convert::from_idl(e->second->r_ned()) : x.state.r_ned;
+        on_estimate ? convert::from_idl(e->second->r_ned()) : x.state.r_ned;
     FlightRow row;
     row.t = x.time;
     row.r_ned = x.state.r_ned;
     row.r_goal = r_feedback - convert::from_idl(s.r_ned_error());
-    row.y = control::tracking_outputs(x.state.v_body, x.state.omega_body, x.state.attitude,
-                                      control::speed_direction(x.state.v_body));
+    row.y = y_truth;
     row.y_goal = outputs(s.outputs_goal());
     row.load_factor = x.load_factor;
     row.load_factor_goal = s.load_factor_goal();
@@ -336,7 +360,7 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     write_flight_row(f, row);
     f << ',' << s.sim_step();
     put(f, s.controls_goal());
-    f << '\n';
+    f << ',' << (on_estimate ? "estimate" : "truth") << '\n';
   }
   if (unjoined > 0) {
     result.warnings.push_back(std::string(helix::TOPIC_TRACKING_STATUS) + ": " +
