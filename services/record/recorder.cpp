@@ -72,6 +72,7 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
   health.set_state(helix::HEALTH_STATE_OK);
   log << "recording " << topics.size() << " topics to " << options.out << std::endl;
 
+  std::vector<int> matched(topics.size(), 0);
   const auto started = Clock::now();
   auto last_flush = started;
   const auto flush_period = std::chrono::duration<double>(options.flush_period);
@@ -91,6 +92,15 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
     if (Clock::now() - last_flush >= flush_period) {
       writer.flush();
       last_flush = Clock::now();
+      // Say when a topic's writers come and go: a launcher (or a test) starts a run once the
+      // recorder has matched the writers it must not miss the first samples of.
+      const std::vector<int> now_matched = taps.matched_writers();
+      for (std::size_t i = 0; i < now_matched.size(); ++i) {
+        if (now_matched[i] != matched[i]) {
+          log << "writers on " << result.topics[i] << ": " << now_matched[i] << std::endl;
+        }
+      }
+      matched = now_matched;
     }
   }
   taps.drain(std::chrono::milliseconds(0), sink);  // what arrived meanwhile

@@ -1,7 +1,8 @@
 // helix record over real DDS (domain 180): a lock-step run of helix-sim driven by sim_driver is
 // recorded whole (one sample per step and topic, counted by `helix record info`), and the
 // exported truth equals, bit for bit, the truth the driver received; SIGINT stops the recorder
-// cleanly with only the topics asked for; a recorder killed with SIGKILL leaves a file that still
+// cleanly with only the topics asked for; the recorder says when it has matched a topic's writers
+// (the tests start a run then); a recorder killed with SIGKILL leaves a file that still
 // reads up to its last flush.
 #include <gtest/gtest.h>
 
@@ -110,6 +111,11 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   Process sim({kSim, "--mode", "lockstep", "--duration", std::to_string(steps * 0.02), "--run-id",
                "record-test"},
               isolated_dds_env(kDomain));
+  // The run starts once the recorder has matched the sim's writers (a fast lock-step run can be
+  // over before a late discovery completes).
+  ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
+      << recorder.output();
+  ASSERT_TRUE(recorder.wait_for_output("writers on helix/sim_clock: 1", 30s)) << recorder.output();
   Process driver({kDriver, "drive", "--steps", std::to_string(steps), "--out", path("truth.csv")},
                  isolated_dds_env(kDomain));
   ASSERT_EQ(driver.wait(60s), 0) << driver.output();
@@ -184,7 +190,12 @@ TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
   Process recorder({kCli, "record", "--out", file, "--topics", "vehicle_state,helix/sim_clock"},
                    isolated_dds_env(kDomain + 1));
   ASSERT_TRUE(recorder.wait_for_output("recording 2 topics to", 30s)) << recorder.output();
-  Process sim({kSim, "--config", ideal_, "--duration", "1"}, isolated_dds_env(kDomain + 1));
+  Process sim({kSim, "--mode", "lockstep", "--duration", "1", "--config", ideal_},
+              isolated_dds_env(kDomain + 1));
+  ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
+      << recorder.output();
+  Process driver({kDriver, "drive", "--steps", "50"}, isolated_dds_env(kDomain + 1));
+  ASSERT_EQ(driver.wait(60s), 0) << driver.output();
   ASSERT_EQ(sim.wait(30s), 0) << sim.output();
   std::this_thread::sleep_for(300ms);
   recorder.signal(SIGINT);
@@ -192,9 +203,9 @@ TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
   const std::string info = run_cli({"record", "info", file});
   const auto counts = info_counts(info);
   ASSERT_EQ(counts.size(), 2u) << info;
-  // 1 s free-running at 50 Hz: states of steps 0..50 (the first may precede the match).
-  EXPECT_NEAR(counts.at("helix/vehicle_state"), 51, 1) << info;
-  EXPECT_GE(counts.at("helix/sim_clock"), 50) << info;
+  // 50 lock-step steps: the states of steps 0..50, a tick per step and the last one.
+  EXPECT_EQ(counts.at("helix/vehicle_state"), 51) << info;
+  EXPECT_GE(counts.at("helix/sim_clock"), 51) << info;
 
   const std::string bad = run_cli({"record", "--out", path("x.helixrec"), "--topics", "nope"}, 1);
   EXPECT_NE(bad.find("unknown topic 'helix/nope'"), std::string::npos) << bad;
@@ -205,7 +216,8 @@ TEST_F(Record, AKilledRecorderLeavesAReadableFile) {
   Process recorder({kCli, "record", "--out", file}, isolated_dds_env(kDomain + 2));
   ASSERT_TRUE(recorder.wait_for_output("recording", 30s)) << recorder.output();
   Process sim({kSim, "--config", ideal_, "--duration", "3"}, isolated_dds_env(kDomain + 2));
-  ASSERT_TRUE(sim.wait_for_output("running", 30s)) << sim.output();
+  ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
+      << recorder.output();
   std::this_thread::sleep_for(1500ms);
   recorder.signal(SIGKILL);
   EXPECT_EQ(recorder.wait(20s), 128 + SIGKILL);

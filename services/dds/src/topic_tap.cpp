@@ -24,6 +24,7 @@ struct TopicTaps::Tap {
   // The next valid sample of the tap's topic as CDR; false when none is waiting.
   virtual bool take(std::vector<std::uint8_t>& cdr, SampleTimes& times, bool& encode_failed) = 0;
   virtual fdds::DataReader& native() = 0;
+  virtual int matched() const = 0;
 };
 
 namespace {
@@ -62,6 +63,7 @@ class TypedTap final : public TopicTaps::Tap {
     return false;
   }
   fdds::DataReader& native() override { return reader_.native(); }
+  int matched() const override { return reader_.matched(); }
 
  private:
   Reader<PubSubType> reader_;
@@ -132,6 +134,12 @@ TopicTaps::~TopicTaps() {
   for (auto& tap : taps_) {
     waiter_->wait_set.detach_condition(tap->native().get_statuscondition());
   }
+}
+
+std::vector<int> TopicTaps::matched_writers() const {
+  std::vector<int> matched;
+  for (const auto& tap : taps_) matched.push_back(tap->matched());
+  return matched;
 }
 
 std::size_t TopicTaps::drain(std::chrono::milliseconds timeout,

@@ -44,6 +44,8 @@ class TopicTaps {
                     const std::function<void(const TappedSample&)>& sink);
 
   std::uint64_t encode_failures() const { return encode_failures_; }
+  // Writers currently matched by each tap, in the order of the topics.
+  std::vector<int> matched_writers() const;
 
   struct Tap;
 
