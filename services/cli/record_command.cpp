@@ -25,8 +25,12 @@ struct RecordOptions {
 };
 
 void run_record(const RecordOptions& o) {
-  if (o.out.empty()) throw CliError("record: --out FILE is required");
-  if (o.duration < 0.0) throw CliError("record: --duration must be >= 0");
+  if (o.out.empty()) {
+    throw CliError("record: --out FILE is required");
+  }
+  if (o.duration < 0.0) {
+    throw CliError("record: --duration must be >= 0");
+  }
   record::RecorderOptions ro;
   ro.participant = dds::participant_options(o.dds, "helix-record");
   ro.out = o.out;
@@ -34,11 +38,15 @@ void run_record(const RecordOptions& o) {
   ro.duration = o.duration;
   ro.vehicle_id = o.vehicle_id;
   const record::RecorderResult r = record::record_topics(ro, std::cout);
-  if (!r.ok()) throw CliError(r.reason);
+  if (!r.ok()) {
+    throw CliError(r.reason);
+  }
   std::cout << "recorded " << r.records << " samples (" << r.bytes << " bytes) in " << std::fixed
             << std::setprecision(2) << r.wall_time << " s to " << o.out << '\n';
   for (std::size_t i = 0; i < r.topics.size(); ++i) {
-    if (r.counts[i] > 0) std::cout << "  " << r.topics[i] << ": " << r.counts[i] << '\n';
+    if (r.counts[i] > 0) {
+      std::cout << "  " << r.topics[i] << ": " << r.counts[i] << '\n';
+    }
   }
   if (r.encode_failures > 0) {
     std::cout << "warning: " << r.encode_failures << " samples could not be re-encoded\n";
@@ -47,7 +55,9 @@ void run_record(const RecordOptions& o) {
 
 void run_info(const RecordOptions& o) {
   const record::RecordingInfo info = record::recording_info(o.file);
-  if (!info.ok()) throw CliError(info.reason);
+  if (!info.ok()) {
+    throw CliError(info.reason);
+  }
   const double start = info.header.start_ns * 1e-9;
   std::cout << o.file << ": domain " << info.header.domain_id << ", " << info.records << " samples";
   if (info.records > 0) {
@@ -67,13 +77,19 @@ void run_info(const RecordOptions& o) {
       std::cout << "- | - |\n";
     }
   }
-  if (!info.warning.empty()) std::cout << "warning: " << info.warning << '\n';
+  if (!info.warning.empty()) {
+    std::cout << "warning: " << info.warning << '\n';
+  }
 }
 
 void run_export(const RecordOptions& o) {
   const record::ExportResult r = record::export_recording(o.file, o.out_dir, o.vehicle_id);
-  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << '\n';
-  if (!r.ok()) throw CliError(r.reason);
+  for (const std::string& w : r.warnings) {
+    std::cerr << "warning: " << w << '\n';
+  }
+  if (!r.ok()) {
+    throw CliError(r.reason);
+  }
   std::cout << "exported vehicle " << r.vehicle_id << " to " << o.out_dir << ":\n";
   for (const record::ExportedFile& f : r.files) {
     std::cout << "  " << f.path << ": " << f.rows << " rows\n";
@@ -104,7 +120,9 @@ void add_record_command(CLI::App& app) {
   exp->add_option("--vehicle-id", o->vehicle_id, "Vehicle to export (default: the only one)");
   exp->callback([o] { run_export(*o); });
   rec->callback([o, rec] {
-    if (rec->get_subcommands().empty()) run_record(*o);
+    if (rec->get_subcommands().empty()) {
+      run_record(*o);
+    }
   });
 }
 

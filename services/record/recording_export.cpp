@@ -36,11 +36,15 @@ RecordingInfo read_info(RecordingReader& reader) {
   Record r;
   while (reader.next(r)) {
     TopicSummary& s = info.topics[r.topic];
-    if (s.count == 0) s.first_ns = r.receive_ns;
+    if (s.count == 0) {
+      s.first_ns = r.receive_ns;
+    }
     s.last_ns = r.receive_ns;
     ++s.count;
     s.bytes += r.payload.size();
-    if (info.records == 0) info.first_ns = r.receive_ns;
+    if (info.records == 0) {
+      info.first_ns = r.receive_ns;
+    }
     info.first_ns = std::min(info.first_ns, r.receive_ns);
     info.last_ns = std::max(info.last_ns, r.receive_ns);
     ++info.records;
@@ -138,11 +142,15 @@ void put(std::ostream& o, const helix::Euler321& a) {
 }
 void put(std::ostream& o, const helix::TrackingOutputs& y) {
   const control::OutputVector v = outputs(y);
-  for (int i = 0; i < control::kOutputs; ++i) o << ',' << v(i);
+  for (int i = 0; i < control::kOutputs; ++i) {
+    o << ',' << v(i);
+  }
 }
-std::string columns(const std::string& prefix, const std::string& suffix) {
+std::string columns(const std::string& suffix) {
   std::string s;
-  for (const char* name : control::kOutputNames) s += ',' + prefix + name + suffix;
+  for (const char* name : control::kOutputNames) {
+    s.append(",").append(name).append(suffix);
+  }
   return s;
 }
 
@@ -159,7 +167,9 @@ control::OutputVector estimate_outputs(const helix::StateEstimate& e) {
 double feedback_distance(const control::OutputVector& y, const helix::TrackingOutputs& status) {
   const control::OutputVector s = outputs(status);
   double d = 0.0;
-  for (int i : {3, 4, 6, 7}) d += std::abs(y(i) - s(i));
+  for (int i : {3, 4, 6, 7}) {
+    d += std::abs(y(i) - s(i));
+  }
   return d;
 }
 
@@ -198,7 +208,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   const auto& topics = reader.header().topics;
   auto wire = [&](auto& decoded, const char* type) {
     for (std::uint32_t i = 0; i < topics.size(); ++i) {
-      if (topics[i].name != decoded.name) continue;
+      if (topics[i].name != decoded.name) {
+        continue;
+      }
       if (topics[i].type != type || topics[i].schema_version != helix::SCHEMA_VERSION) {
         result.warnings.push_back(decoded.name + ": recorded as " + topics[i].type +
                                   " schema version " + std::to_string(topics[i].schema_version) +
@@ -216,9 +228,13 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   wire(plans, "helix::PlannedTrajectory");
   Record r;
   while (reader.next(r)) {
-    if (auto it = decoders.find(r.topic); it != decoders.end()) it->second(r);
+    if (auto it = decoders.find(r.topic); it != decoders.end()) {
+      it->second(r);
+    }
   }
-  if (!reader.warning.empty()) result.warnings.push_back(reader.warning);
+  if (!reader.warning.empty()) {
+    result.warnings.push_back(reader.warning);
+  }
   states.report(result.warnings);
   estimates.report(result.warnings);
   statuses.report(result.warnings);
@@ -228,11 +244,17 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   result.vehicle_id = vehicle_id;
   if (vehicle_id.empty()) {
     std::set<std::string> ids;
-    for (const auto& s : states.samples) ids.insert(s.vehicle_id().to_string());
-    for (const auto& s : statuses.samples) ids.insert(s.vehicle_id().to_string());
+    for (const auto& s : states.samples) {
+      ids.insert(s.vehicle_id().to_string());
+    }
+    for (const auto& s : statuses.samples) {
+      ids.insert(s.vehicle_id().to_string());
+    }
     if (ids.size() > 1) {
       std::string list;
-      for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;
+      for (const auto& id : ids) {
+        list += (list.empty() ? "" : ", ") + id;
+      }
       result.reason =
           path + ": samples of several vehicles (" + list + "): choose one with --vehicle-id";
       return result;
@@ -262,7 +284,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   std::uint64_t repeated = 0;
   for (std::size_t i = 0; i < states.samples.size(); ++i) {
     const auto& s = states.samples[i];
-    if (!of_vehicle(s, id)) continue;
+    if (!of_vehicle(s, id)) {
+      continue;
+    }
     auto& o = vs.row();
     o << seconds(s.stamp()) << ',' << s.sim_step();
     put(o, s.r_ned());
@@ -274,7 +298,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     o << ',' << s.load_factor();
     put(o, s.wind_ned());
     o << ',' << receive_time(states.receive_ns[i]) << '\n';
-    if (!truth.emplace(s.sim_step(), &s).second) ++repeated;
+    if (!truth.emplace(s.sim_step(), &s).second) {
+      ++repeated;
+    }
   }
   if (repeated > 0) {
     result.warnings.push_back(std::string(helix::TOPIC_VEHICLE_STATE) + ": " +
@@ -289,7 +315,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   std::map<std::uint64_t, const helix::StateEstimate*> estimate_at;
   for (std::size_t i = 0; i < estimates.samples.size(); ++i) {
     const auto& s = estimates.samples[i];
-    if (!of_vehicle(s, id)) continue;
+    if (!of_vehicle(s, id)) {
+      continue;
+    }
     auto& o = se.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << static_cast<int>(s.status());
     put(o, s.r_ned());
@@ -303,8 +331,8 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   }
 
   Csv ts(dir / "tracking_status.csv",
-         "t,sim_step,mode,trajectory_request_id,trajectory_complete" + columns("", "") +
-             columns("", "_goal") +
+         "t,sim_step,mode,trajectory_request_id,trajectory_complete" + columns("") +
+             columns("_goal") +
              ",error_n,error_e,error_d,chi_error,goal_t,load_factor,"
              "load_factor_goal,a1,b1,theta0_mr,theta0_tr,a1_goal,b1_goal,theta0_mr_goal,"
              "theta0_tr_goal,receive_time");
@@ -316,7 +344,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   std::uint64_t unjoined = 0;
   for (std::size_t i = 0; i < statuses.samples.size(); ++i) {
     const auto& s = statuses.samples[i];
-    if (!of_vehicle(s, id)) continue;
+    if (!of_vehicle(s, id)) {
+      continue;
+    }
     auto& o = ts.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode()) << ','
       << s.trajectory_request_id() << ',' << (s.trajectory_complete() ? 1 : 0);
@@ -372,7 +402,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   Csv ac(dir / "actuator_command.csv", "t,sim_step,mode,a1,b1,theta0_mr,theta0_tr,receive_time");
   for (std::size_t i = 0; i < commands.samples.size(); ++i) {
     const auto& s = commands.samples[i];
-    if (!of_vehicle(s, id)) continue;
+    if (!of_vehicle(s, id)) {
+      continue;
+    }
     auto& o = ac.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode());
     put(o, s.controls());
@@ -383,7 +415,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
          "request_id,status,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
          "theta0_mr,theta0_tr,load_factor,primitive_index");
   for (const auto& p : plans.samples) {
-    if (!of_vehicle(p, id)) continue;
+    if (!of_vehicle(p, id)) {
+      continue;
+    }
     for (const helix::GoalSample& g : p.samples()) {
       auto& o = pt.row();
       o << p.request_id() << ',' << static_cast<int>(p.status()) << ','

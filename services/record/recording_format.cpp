@@ -15,7 +15,9 @@ std::array<std::uint32_t, 256> crc_table() {
   std::array<std::uint32_t, 256> table{};
   for (std::uint32_t i = 0; i < 256; ++i) {
     std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    for (int k = 0; k < 8; ++k) {
+      c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
     table[i] = c;
   }
   return table;
@@ -34,7 +36,9 @@ template <class T>
 T get(const std::uint8_t* in) {
   using U = std::make_unsigned_t<T>;
   U u = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) u |= static_cast<U>(static_cast<U>(in[i]) << (8 * i));
+  for (std::size_t i = 0; i < sizeof(T); ++i) {
+    u |= static_cast<U>(static_cast<U>(in[i]) << (8 * i));
+  }
   return static_cast<T>(u);
 }
 
@@ -50,7 +54,9 @@ constexpr std::size_t kRecordHead = 4 + 8 + 8 + 4;  // topic, receive, source, p
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
   static const std::array<std::uint32_t, 256> table = crc_table();
   crc = ~crc;
-  for (const std::uint8_t b : bytes) crc = table[(crc ^ b) & 0xFFu] ^ (crc >> 8);
+  for (const std::uint8_t b : bytes) {
+    crc = table[(crc ^ b) & 0xFFu] ^ (crc >> 8);
+  }
   return ~crc;
 }
 
@@ -82,13 +88,17 @@ RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader&
 RecordingWriter::~RecordingWriter() { close(); }
 
 bool RecordingWriter::fail(const std::string& what) {
-  if (reason.empty()) reason = path_ + ": " + what;
+  if (reason.empty()) {
+    reason = path_ + ": " + what;
+  }
   return false;
 }
 
 bool RecordingWriter::append(std::uint32_t topic, std::int64_t receive_ns, std::int64_t source_ns,
                              std::span<const std::uint8_t> payload) {
-  if (!ok()) return false;
+  if (!ok()) {
+    return false;
+  }
   if (topic >= topic_count_) {
     return fail("record for topic index " + std::to_string(topic) + ", the file has " +
                 std::to_string(topic_count_) + " topics");
@@ -109,7 +119,9 @@ bool RecordingWriter::append(std::uint32_t topic, std::int64_t receive_ns, std::
 }
 
 bool RecordingWriter::flush() {
-  if (file_ == nullptr) return ok();
+  if (file_ == nullptr) {
+    return ok();
+  }
   if (!buffer_.empty()) {
     if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
       buffer_.clear();
@@ -118,14 +130,20 @@ bool RecordingWriter::flush() {
     bytes_ += buffer_.size();
     buffer_.clear();
   }
-  if (std::fflush(file_) != 0) return fail(std::string("flush failed: ") + std::strerror(errno));
+  if (std::fflush(file_) != 0) {
+    return fail(std::string("flush failed: ") + std::strerror(errno));
+  }
   return ok();
 }
 
 bool RecordingWriter::close() {
-  if (file_ == nullptr) return ok();
+  if (file_ == nullptr) {
+    return ok();
+  }
   flush();
-  if (std::fclose(file_) != 0) fail(std::string("close failed: ") + std::strerror(errno));
+  if (std::fclose(file_) != 0) {
+    fail(std::string("close failed: ") + std::strerror(errno));
+  }
   file_ = nullptr;
   return ok();
 }
@@ -159,7 +177,9 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
   const auto count = get<std::uint32_t>(fixed + 24);
   auto read_string = [this](std::string& s) {
     std::uint8_t n[2];
-    if (!read_exact(n, 2)) return false;
+    if (!read_exact(n, 2)) {
+      return false;
+    }
     s.resize(get<std::uint16_t>(n));
     return read_exact(s.data(), s.size());
   };
@@ -178,12 +198,18 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
 }
 
 RecordingReader::~RecordingReader() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ != nullptr) {
+    std::fclose(file_);
+  }
 }
 
 bool RecordingReader::read_exact(void* data, std::size_t size) {
-  if (size == 0) return true;
-  if (std::fread(data, 1, size, file_) != size) return false;
+  if (size == 0) {
+    return true;
+  }
+  if (std::fread(data, 1, size, file_) != size) {
+    return false;
+  }
   offset_ += size;
   return true;
 }
@@ -196,7 +222,9 @@ bool RecordingReader::stop(const std::string& what) {
 }
 
 bool RecordingReader::next(Record& record) {
-  if (!ok() || offset_ >= size_) return false;
+  if (!ok() || offset_ >= size_) {
+    return false;
+  }
   const std::uint64_t start = offset_;
   std::uint8_t head[kRecordHead];
   if (!read_exact(head, kRecordHead)) {

@@ -117,7 +117,9 @@ TopicTaps::TopicTaps(Participant& participant, std::span<const TopicInfo> topics
   for (const TopicInfo& info : topics) {
     TapFactory make = nullptr;
     for (const TypeEntry& e : kTypes) {
-      if (e.type == info.type) make = e.make;
+      if (e.type == info.type) {
+        make = e.make;
+      }
     }
     if (make == nullptr) {
       throw DdsError("no tap for type '" + std::string(info.type) + "' of topic '" +
@@ -138,7 +140,9 @@ TopicTaps::~TopicTaps() {
 
 std::vector<int> TopicTaps::matched_writers() const {
   std::vector<int> matched;
-  for (const auto& tap : taps_) matched.push_back(tap->matched());
+  for (const auto& tap : taps_) {
+    matched.push_back(tap->matched());
+  }
   return matched;
 }
 
