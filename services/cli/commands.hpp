@@ -25,5 +25,6 @@ void add_estimator_command(CLI::App& app);            // estimator_command.cpp
 void add_report_command(CLI::App& app);               // report_command.cpp
 void add_control_command(CLI::App& app);              // control_command.cpp
 void add_launch_command(CLI::App& app);               // launch_command.cpp
+void add_record_command(CLI::App& app);               // record_command.cpp
 
 }  // namespace helix::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   helix::cli::add_report_command(app);
   helix::cli::add_control_command(app);
   helix::cli::add_launch_command(app);
+  helix::cli::add_record_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -79,11 +79,7 @@ int Process::wait(std::chrono::milliseconds timeout) {
   return status_;
 }
 
-void Process::terminate() {
-  if (!exited_ && pid_ > 0) {
-    kill(pid_, SIGTERM);
-  }
-}
+void Process::terminate() { signal(SIGTERM); }
 
 void Process::signal(int signal) {
   if (!exited_ && pid_ > 0) {
