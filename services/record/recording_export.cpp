@@ -386,9 +386,9 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     row.mode = convert::from_idl(s.control_mode());
     row.trajectory_complete = s.trajectory_complete();
     row.scored = row.mode == control::ControlMode::kTracking && !row.trajectory_complete;
-    row.estimate_error =
-        e != estimate_at.end() ? (convert::from_idl(e->second->r_ned()) - x.state.r_ned).norm()
-                               : 0.0;
+    row.estimate_error = e != estimate_at.end()
+                             ? (convert::from_idl(e->second->r_ned()) - x.state.r_ned).norm()
+                             : 0.0;
     if (!flown.empty() && !(row.t > flown.back().t)) continue;  // a repeated step: kept once
     flown.push_back(row);
   }

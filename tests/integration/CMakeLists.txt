@@ -90,6 +90,7 @@ target_compile_definitions(helix_test_controller_service PRIVATE
 add_dependencies(helix_test_controller_service helix helix-library-server helix-smoother helix-sim
   helix-estimator helix-controller helix_path_client helix_controller_probe)
 gtest_discover_tests(helix_test_controller_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 180
+  LABELS integration)
 # helix launch (domains 180-183; 184 is the sim test of SIGTERM before its loop): library server + smoother brought up by health, helix plan
 # --remote as the job; a service killed and a SIGINT to the launcher leave no process behind.
 add_executable(helix_test_launch_integration launch_test.cpp)
@@ -102,6 +103,7 @@ target_compile_definitions(helix_test_launch_integration PRIVATE
   HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(helix_test_launch_integration helix helix-library-server helix-smoother)
 gtest_discover_tests(helix_test_launch_integration DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
+  LABELS integration)
 # helix record: a lock-step run recorded and exported, SIGINT and SIGKILL (domains 186-188).
 add_executable(helix_test_record_service record_test.cpp)
 target_link_libraries(helix_test_record_service PRIVATE helix_test_support GTest::gtest_main

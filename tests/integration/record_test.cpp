@@ -1,5 +1,5 @@
-// helix record over real DDS (domains 186-188): a lock-step run of helix-sim driven by sim_driver is
-// recorded whole (one sample per step and topic, counted by `helix record info`), and the
+// helix record over real DDS (domains 186-188): a lock-step run of helix-sim driven by sim_driver
+// is recorded whole (one sample per step and topic, counted by `helix record info`), and the
 // exported truth equals, bit for bit, the truth the driver received; SIGINT stops the recorder
 // cleanly with only the topics asked for; the recorder says when it has matched a topic's writers
 // (the tests start a run then); a recorder killed with SIGKILL leaves a file that still
