@@ -66,7 +66,7 @@ std::string write_flight_csv(std::span<const FlightSample> samples, int decimati
   std::ostringstream out;
   const std::vector<std::string>& columns = flight_csv_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-  out << '\n' << std::setprecision(10);
+  out << '\n' << std::setprecision(17);
   const std::size_t step = static_cast<std::size_t>(std::max(1, decimation));
   for (std::size_t k = 0; k < samples.size(); k += step) {
     FlightSample s = samples[k];

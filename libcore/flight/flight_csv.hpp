@@ -19,7 +19,8 @@ struct FlightCsvError : std::runtime_error {
 // The header line's column names, in order.
 const std::vector<std::string>& flight_csv_columns();
 
-// Every `decimation`-th sample (1: all) as CSV text with the header; doubles to 10 digits.
+// Every `decimation`-th sample (1: all) as CSV text with the header; doubles to 17 digits (read
+// back bit for bit).
 std::string write_flight_csv(std::span<const FlightSample> samples, int decimation = 1);
 
 // The samples of CSV `text` (`origin` names it in errors: "<origin>: line 12: column 'e': not a

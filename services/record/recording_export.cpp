@@ -392,9 +392,14 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     if (!flown.empty() && !(row.t > flown.back().t)) continue;  // a repeated step: kept once
     flown.push_back(row);
   }
+  const std::filesystem::path flight_path = dir / "flight.csv";
   {
-    std::ofstream f(dir / "flight.csv");
+    std::ofstream f(flight_path);
     f << flight::write_flight_csv(flown);
+    if (!f) {
+      result.reason = flight_path.string() + ": cannot write";
+      return result;
+    }
   }
   if (unjoined > 0) {
     result.warnings.push_back(std::string(helix::TOPIC_TRACKING_STATUS) + ": " +
@@ -434,13 +439,14 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
       o << ',' << g.load_factor() << ',' << g.primitive_index() << '\n';
     }
   }
-  for (Csv* c : {&vs, &se, &ts, &ac, &pt, &flight}) {
+  for (Csv* c : {&vs, &se, &ts, &ac, &pt}) {
     if (!c->ok()) {
       result.reason = c->path() + ": cannot write";
       return result;
     }
     result.files.push_back(c->close());
   }
+  result.files.push_back({flight_path.string(), flown.size()});
   return result;
 }
 

@@ -196,7 +196,8 @@ TEST_F(RecordingExport, FlightCsvJoinsTruthEstimateAndStatusPerStep) {
     EXPECT_EQ(at("theta0_mr"), 0.2);
     EXPECT_EQ(at("a1_goal"), 0.011);
     EXPECT_EQ(row.at(col("mode")), "tracking");
-    EXPECT_NEAR(at("estimate_error"), std::sqrt(0.25 + 1.0), 1e-12);  // 0.5 m N, 1 m up
+    // No estimate recorded at step 1; elsewhere 0.5 m north and 1 m above the truth.
+    EXPECT_NEAR(at("estimate_error"), k == 1 ? 0.0 : std::sqrt(0.25 + 1.0), 1e-12);
   }
 }
 
