@@ -7,9 +7,9 @@
 #      CVODE (about 6 min on 2 cores the first time; reused while its inputs are unchanged);
 #   4. the reference mission of section IV-C planned in the three modes, and a plot;
 #   5. the state estimator's consistency over 50 Monte-Carlo flights of the simulator, a plot;
-#   6. the five services launched together (deploy/experiment/system.yaml, docs/launch.md), the
-#      reference mission sent over DDS and tracked, in the three modes (once the controller
-#      service is built).
+#   6. the paper's experiment: the reference mission flown compatibilized, with instant switches
+#      and cosine-blended, with and without noise, by the tracking controller; report.md and
+#      Figs. 7-12 in build/main/experiment/ (docs/experiment.md).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -72,19 +72,24 @@ echo "== 5. The state estimator: NEES / NIS against their chi-square bounds over
 "$HELIX" estimator evaluate --runs 50 --seed 1 --plot "$OUT/estimator-errors.png"
 echo "plot: $OUT/estimator-errors.png"
 
-echo "== 6. The five services together: helix launch deploy/experiment/system.yaml"
-export PATH="$BUILD/services/cli:$BUILD/services/library-server:$BUILD/services/smoother:\
-$BUILD/services/sim:$BUILD/services/estimator:$BUILD/services/controller:$PATH"
-if command -v helix-controller >/dev/null && "$HELIX" control --help >/dev/null 2>&1; then
-  GAINS="$OUT/gains-$KEY.yaml"
-  if [ ! -f "$GAINS" ]; then
-    "$HELIX" controller gains --library "$LIBRARY" --out "$GAINS"
-  fi
-  for mode in compatibilized instant cosine; do
-    "$HELIX" launch "$ROOT/deploy/experiment/system.yaml" --domain "${HELIX_DOMAIN_ID:-42}" \
-      --run-dir "$OUT/experiment-$mode" --var library="$LIBRARY" --var gains="$GAINS" \
-      --var mode="$mode" || echo "the $mode run failed: $OUT/experiment-$mode/logs"
-  done
-else
-  echo "skipped: helix-controller and helix control are not built yet (branch controller-service)"
-fi
+echo "== 6. The paper's experiment (section IV-C, docs/experiment.md): three plans x noise on/off"
+# The gains tuned on the compatibilized plan (helix controller tune), designed for this library;
+# the same controller and gains fly all three plans. In-process, lock-step and deterministic:
+# the same loop as the five services, without DDS (the distributed run: deploy/experiment/).
+GAINS="$OUT/gains-$KEY.yaml"
+"$HELIX" controller gains --library "$LIBRARY" \
+  --design-from "$ROOT/deploy/control/lynx-paper.tuned.gains.yaml" --out "$GAINS"
+RUN="$OUT/experiment"
+rm -rf "$RUN"
+for mode in compatibilized instant cosine; do
+  # With noise: turbulence and the sensors' noise, the EKF's estimate fed back.
+  "$HELIX" controller fly --library "$LIBRARY" --gains "$GAINS" --mission "$MISSION" \
+    --mode "$mode" --cosine-support largest --feedback estimate --run-dir "$RUN/$mode-noise" \
+    >/dev/null
+  # Without (the paper's Fig. 10 case): no turbulence, no wind, the truth fed back.
+  "$HELIX" controller fly --library "$LIBRARY" --gains "$GAINS" --mission "$MISSION" \
+    --mode "$mode" --cosine-support largest --quiet --run-dir "$RUN/$mode-quiet" >/dev/null
+  echo "flown: $mode (with and without noise)"
+done
+python3 "$ROOT/deploy/report/figures.py" "$RUN"
+"$HELIX" report "$RUN"

@@ -23,6 +23,10 @@ vars:
   state_source: estimate     # estimate | truth: what the controller feeds back
   initial_speed: "20"        # m/s, the sim's initial trim: the reference mission's initial_speed
 processes:
+  - name: recorder           # every topic of the run, for the report (docs/recording.md)
+    executable: helix
+    args: [record, --out, "${run_dir}/run.helixrec"]
+    ready: started
   - name: library-server
     executable: helix-library-server
     args: [--library, "${library}", --vehicle, "${vehicle}"]
@@ -48,7 +52,7 @@ processes:
   - name: controller         # NEEDS helix-controller (branch controller-service)
     executable: helix-controller
     args: [--vehicle-id, "${vehicle_id}", --gains, "${gains}", --state-source, "${state_source}",
-           --lock-step]
+           --lock-step, --engage, tracking]
     depends_on: [sim, estimator, smoother]
     ready: {health: "helix-controller/${vehicle_id}", states: [OK, DEGRADED], timeout: 60}
 jobs:
@@ -59,5 +63,5 @@ jobs:
     timeout: 90
   - name: track              # NEEDS `helix control` (branch controller-service); arguments to
     executable: helix        # be aligned with it when it lands
-    args: [control, track, --vehicle-id, "${vehicle_id}", --timeout, "1200"]
+    args: [control, track, --vehicle-id, "${vehicle_id}", --timeout, "60", --until-complete, "1200"]
     timeout: 1500

@@ -28,7 +28,31 @@ struct ControlOptions {
   std::uint32_t trim_id = 0;             // NO_ID: the controller's default
   std::uint32_t trajectory_request = 0;  // NO_ID: the plan held
   double timeout = 5.0;                  // s
+  double until_complete = 0.0;           // track: s to wait for trajectory_complete (0: don't)
 };
+
+// After TRACKING was accepted: waits until the tracking status says the plan is complete
+// (success) or the controller is in FAILSAFE (failure), at most `seconds`.
+void wait_complete(hd::Reader<helix::TrackingStatusPubSubType>& reader, const std::string& vehicle,
+                   double seconds) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+  helix::TrackingStatus status;
+  while (Clock::now() < deadline) {
+    if (!reader.take(status, std::chrono::milliseconds(50)) ||
+        status.vehicle_id().to_string() != vehicle) {
+      continue;
+    }
+    if (status.control_mode() == helix::CONTROL_MODE_FAILSAFE) {
+      throw CliError("FAILSAFE at sim step " + std::to_string(status.sim_step()) +
+                     " before the plan was complete");
+    }
+    if (status.trajectory_complete()) {
+      std::cout << "plan complete at sim step " << status.sim_step() << '\n';
+      return;
+    }
+  }
+  throw CliError("the plan was not complete within " + std::to_string(seconds) + " s");
+}
 
 const char* mode_name(helix::ControlMode m) {
   switch (m) {
@@ -102,6 +126,9 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
                 << (wanted != status.control_mode() ? " (plan complete: the arrival trim held)"
                                                     : "")
                 << '\n';
+      if (wanted == helix::CONTROL_MODE_TRACKING && o.until_complete > 0.0) {
+        wait_complete(status_reader, o.vehicle_id, o.until_complete);
+      }
       return;
     }
     // Refused: the controller puts the reason on its health at once.
@@ -148,6 +175,10 @@ void add_control_command(CLI::App& app) {
     sub->add_option("--trajectory", o->trajectory_request,
                     "TRACKING: request_id of the plan to track (default: the one held)");
     sub->add_option("--timeout", o->timeout, "Seconds to wait for the echo")->capture_default_str();
+    if (verb == "track") {
+      sub->add_option("--until-complete", o->until_complete,
+                      "Then wait this many seconds for the plan to be complete (FAILSAFE: exit 1)");
+    }
     const helix::ControlMode mode = what.first;
     sub->callback([o, mode] { run_request(*o, mode); });
   }
