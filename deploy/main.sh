@@ -9,7 +9,9 @@
 #   5. the state estimator's consistency over 50 Monte-Carlo flights of the simulator, a plot;
 #   6. the paper's experiment: the reference mission flown compatibilized, with instant switches
 #      and cosine-blended, with and without noise, by the tracking controller; report.md and
-#      Figs. 7-12 in build/main/experiment/ (docs/experiment.md).
+#      Figs. 7-12 in build/main/experiment/ (docs/experiment.md);
+#   7. the compatibilized flight again by the five services over DDS, recorded, and its figures
+#      recomputed from the recording, with the pipeline's speed.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -93,3 +95,25 @@ for mode in compatibilized instant cosine; do
 done
 python3 "$ROOT/deploy/report/figures.py" "$RUN"
 "$HELIX" report "$RUN"
+
+echo "== 7. The same compatibilized flight by the five services over DDS (deploy/experiment/system.yaml)"
+export PATH="$BUILD/services/cli:$BUILD/services/library-server:$BUILD/services/smoother:\
+$BUILD/services/sim:$BUILD/services/estimator:$BUILD/services/controller:$PATH"
+DIST="$OUT/experiment-dds"
+rm -rf "$DIST"
+START=$(date +%s.%N)
+"$HELIX" launch "$ROOT/deploy/experiment/system.yaml" --domain "${HELIX_DOMAIN_ID:-42}" \
+  --run-dir "$DIST/launch" --var library="$LIBRARY" --var gains="$GAINS" --var mode=compatibilized
+WALL=$(python3 -c "import time; print(time.time() - $START)")
+"$HELIX" record export "$DIST/launch/run.helixrec" --out "$DIST/export" >/dev/null
+mkdir -p "$DIST/report/compatibilized-noise"
+cp "$DIST/export/flight.csv" "$DIST/report/compatibilized-noise/flight.csv"
+SIM_TIME=$(tail -n 1 "$DIST/export/flight.csv" | cut -d, -f1)
+SPEED=$(python3 -c "print(round($SIM_TIME / $WALL, 1))")
+cat >"$DIST/report/compatibilized-noise/run.json" <<JSON
+{"plan": "compatibilized", "noise": true, "feedback": "estimate", "cosine_support": 0,
+ "n_max": 1.5, "plan_time": 0, "gains": "$GAINS", "source": "five services over DDS, recorded",
+ "speed": $SPEED}
+JSON
+"$HELIX" report "$DIST/report" | grep -E "^\| (run|compatibilized-noise) "
+echo "pipeline speed: $SIM_TIME s simulated in $(printf '%.1f' "$WALL") s wall (launch included): ${SPEED}x"

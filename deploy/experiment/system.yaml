@@ -6,9 +6,9 @@
 # Schema: docs/launch.md. Executables are found on PATH (deploy/main.sh puts the build's there).
 # Every log goes to RUN_DIR/logs/NAME.log; the sim records its truth in RUN_DIR/truth.log.
 #
-# NEEDS the controller (branch controller-service): the `controller` process (helix-controller)
-# and the `track` job (helix control) are written to the interface agreed for it and cannot run
-# on a build without them: the launch stops before starting anything, naming the executable.
+# Every topic is recorded to RUN_DIR/run.helixrec (helix record); `helix record export` gives the
+# flight.csv `helix report` reads. The controller engages tracking by itself once the plan and a
+# usable estimate are in (--engage tracking; the lock-step loop waits at step 0 for the plan).
 name: experiment
 stop_grace: 5
 vars:
@@ -49,7 +49,7 @@ processes:
     depends_on: [sim]
     # STARTING until the first sensor samples, which flow once the loop steps.
     ready: {health: "helix-estimator/${vehicle_id}", states: [STARTING, OK, DEGRADED], timeout: 30}
-  - name: controller         # NEEDS helix-controller (branch controller-service)
+  - name: controller
     executable: helix-controller
     args: [--vehicle-id, "${vehicle_id}", --gains, "${gains}", --state-source, "${state_source}",
            --lock-step, --engage, tracking]
@@ -61,7 +61,7 @@ jobs:
     args: [plan, --remote, --mission, "${mission}", --mode, "${mode}", --vehicle-id,
            "${vehicle_id}", --timeout, "60", --out, "${run_dir}/plan.json"]
     timeout: 90
-  - name: track              # NEEDS `helix control` (branch controller-service); arguments to
-    executable: helix        # be aligned with it when it lands
-    args: [control, track, --vehicle-id, "${vehicle_id}", --timeout, "60", --until-complete, "1200"]
+  - name: track              # until the plan is complete (FAILSAFE or the timeout: exit 1)
+    executable: helix
+    args: [control, wait, --vehicle-id, "${vehicle_id}", --timeout, "1200"]
     timeout: 1500

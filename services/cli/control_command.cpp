@@ -90,7 +90,9 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
   hd::Reader<helix::TrackingStatusPubSubType> status_reader(participant,
                                                             helix::TOPIC_TRACKING_STATUS);
   hd::Reader<helix::HealthPubSubType> health_reader(participant, helix::TOPIC_HEALTH);
-  if (!writer.wait_for_matched(1, timeout)) {
+  // The controller is the only writer of tracking status: wait for it too (another reader of
+  // mode requests, e.g. a recorder, may be the one matched first).
+  if (!writer.wait_for_matched(1, timeout) || !status_reader.wait_for_matched(1, timeout)) {
     throw CliError("no helix-controller listening on domain " +
                    std::to_string(participant.domain_id()) + " within " +
                    std::to_string(o.timeout) + " s");
@@ -166,6 +168,17 @@ void add_control_command(CLI::App& app) {
       {"failsafe",
        {helix::CONTROL_MODE_FAILSAFE, "Enter the failsafe (hold --trim or the default)"}},
   };
+  auto* wait = control->add_subcommand(
+      "wait", "Wait until the plan tracked is complete (exit 1 on FAILSAFE or at the timeout)");
+  hd::add_dds_options(*wait, o->dds);
+  wait->add_option("--vehicle-id", o->vehicle_id, "Vehicle whose controller is watched")
+      ->required();
+  wait->add_option("--timeout", o->timeout, "Seconds to wait")->capture_default_str();
+  wait->callback([o] {
+    hd::Participant participant(hd::participant_options(o->dds, "helix-control"));
+    hd::Reader<helix::TrackingStatusPubSubType> status(participant, helix::TOPIC_TRACKING_STATUS);
+    wait_complete(status, o->vehicle_id, o->timeout);
+  });
   for (const auto& [verb, what] : verbs) {
     auto* sub = control->add_subcommand(verb, what.second);
     hd::add_dds_options(*sub, o->dds);

@@ -141,10 +141,23 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
     throw CliError("no helix-smoother matched on domain " +
                    std::to_string(participant.domain_id()) + " within " + seconds(o.timeout));
   }
+  // The smoother is the only writer of planned trajectories: wait for it too (another reader of
+  // path requests, e.g. a recorder, may be the one matched first).
+  if (!plans.wait_for_matched(1, timeout)) {
+    throw CliError("no helix-smoother's planned trajectories on domain " +
+                   std::to_string(participant.domain_id()) + " within " + seconds(o.timeout));
+  }
   requests.write(request);
+  // Until the reply: the request again every 2 s (its reader may have been matched after the
+  // first write; a request is volatile). The smoother answers each; the first answer is taken.
+  auto resend = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   helix::PlannedTrajectory plan;
   for (;;) {
     const auto now = std::chrono::steady_clock::now();
+    if (now >= resend) {
+      requests.write(request);
+      resend = now + std::chrono::seconds(2);
+    }
     if (now >= deadline) {
       throw CliError("no planned trajectory for request 1 of '" + requester + "' within " +
                      seconds(o.timeout) + " on domain " + std::to_string(participant.domain_id()));

@@ -86,7 +86,12 @@ class ControllerService {
       poll(std::chrono::milliseconds(1));
       if (o_.lock_step) {
         const ctl::LockStepSchedule::Due due = schedule_.due(wall());
-        if (due.due && controller_) {
+        // --engage tracking: the loop waits at its first step until a plan is held, so the
+        // vehicle does not fly on unattended before there is anything to track.
+        const bool await_plan = o_.engage == "tracking" && !engaged_ && controller_ &&
+                                !controller_->has_plan() && !answered_any_;
+        if (due.due && controller_ && !await_plan) {
+          answered_any_ = true;
           answer(due.step, due.time);
           schedule_.answered(due.step);
         }
@@ -324,6 +329,7 @@ class ControllerService {
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
   bool have_clock_ = false, warned_ = false, engaged_ = true;
+  bool answered_any_ = false;  // lock-step: a step was answered in this run
   double clock_time_ = 0.0;
   Clock::time_point clock_arrived_{};
   std::uint64_t sequence_ = 0;

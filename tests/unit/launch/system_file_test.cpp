@@ -202,12 +202,17 @@ TEST(SystemFile, HealthServicePatterns) {
 TEST(SystemFile, TheExperimentsSystemFileIsValid) {
   const auto r = hl::load_system_file(HELIX_EXPERIMENT_SYSTEM);
   ASSERT_TRUE(r.ok()) << r.reason;
-  const std::vector<std::string> expected = {"helix-library-server", "helix-smoother", "helix-sim",
+  // The recorder (helix record, ready once started), then the five services, ready by health.
+  const std::vector<std::string> expected = {"helix",           "helix-library-server",
+                                             "helix-smoother",  "helix-sim",
                                              "helix-estimator", "helix-controller"};
   ASSERT_EQ(r.system.processes.size(), expected.size());
+  EXPECT_EQ(r.system.processes[0].ready, hl::Readiness::kStarted);
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(r.system.processes[i].executable, expected[i]);
-    EXPECT_EQ(r.system.processes[i].ready, hl::Readiness::kHealthy) << expected[i];
+    if (i > 0) {
+      EXPECT_EQ(r.system.processes[i].ready, hl::Readiness::kHealthy) << expected[i];
+    }
   }
   // The library and the gains must be given; the rest has defaults.
   EXPECT_EQ(r.system.required_vars, (std::vector<std::string>{"library", "gains"}));
@@ -219,6 +224,6 @@ TEST(SystemFile, TheExperimentsSystemFileIsValid) {
   given["gains"] = "/g";
   const auto s = hl::substitute(r.system, given, HELIX_EXPERIMENT_SYSTEM);
   ASSERT_TRUE(s.ok()) << s.reason;
-  EXPECT_EQ(s.system.processes[2].health_service, "helix-sim/lynx-1");
+  EXPECT_EQ(s.system.processes[3].health_service, "helix-sim/lynx-1");
   EXPECT_EQ(s.system.jobs.front().args[1], "--remote");
 }
