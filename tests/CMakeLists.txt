@@ -21,7 +21,8 @@ add_subdirectory(bench)
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-format.sh)
 # clang-tidy with .clang-tidy's checks on libcore and services, from this build's compile
 # commands; a skip where clang-tidy is not installed. Opt-in (-DHELIX_CLANG_TIDY=ON) until the
-# services' findings (by-value parameters, exceptions escaping main) are fixed: libcore passes.
+# 11 findings of the clean-clone run are fixed (by-value parameters, exceptions escaping main,
+# in libcore/kinematics, libcore/launch and 6 service files).
 option(HELIX_CLANG_TIDY "Register the clang_tidy test" OFF)
 if(HELIX_CLANG_TIDY)
   add_test(NAME clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-tidy.sh ${PROJECT_BINARY_DIR})
