@@ -20,10 +20,8 @@ add_subdirectory(bench)
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-format.sh)
 # clang-tidy with .clang-tidy's checks on libcore and services, from this build's compile
-# commands; a skip where clang-tidy is not installed. Opt-in (-DHELIX_CLANG_TIDY=ON) until the
-# 11 findings of the clean-clone run are fixed (by-value parameters, exceptions escaping main,
-# in libcore/kinematics, libcore/launch and 6 service files).
-option(HELIX_CLANG_TIDY "Register the clang_tidy test" OFF)
+# commands; a skip where clang-tidy is not installed (-DHELIX_CLANG_TIDY=OFF leaves it out).
+option(HELIX_CLANG_TIDY "Register the clang_tidy test" ON)
 if(HELIX_CLANG_TIDY)
   add_test(NAME clang_tidy COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-tidy.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(clang_tidy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 2400)

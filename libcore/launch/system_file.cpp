@@ -67,7 +67,7 @@ class Parser {
   }
 
   std::string name(const YAML::Node& node, const std::string& field) const {
-    const std::string value = text(node, field);
+    std::string value = text(node, field);
     if (value.empty() || value.size() > 64) fail(field, "must have 1 to 64 characters");
     for (const char c : value) {
       const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||

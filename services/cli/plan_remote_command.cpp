@@ -74,6 +74,7 @@ nlohmann::json reply_json(const helix::PlannedTrajectory& plan, const smoother::
           {"vehicle_id", plan.vehicle_id().to_string()},
           {"request_id", plan.request_id()},
           {"total_time", plan.total_duration()},
+          {"cosine_support", plan.cosine_support()},
           {"max_load_factor", plan.max_load_factor()},
           {"compute_time", plan.compute_time()},
           {"sample_period", plan.sample_period()},

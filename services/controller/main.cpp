@@ -22,6 +22,7 @@
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
+#include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "libraryPubSubTypes.h"
@@ -334,51 +335,41 @@ class ControllerService {
   Clock::time_point clock_arrived_{};
   std::uint64_t sequence_ = 0;
 };
-
-int run_service(int argc, char** argv) {
-  hd::block_shutdown_signals();
-  CLI::App app{"helix-controller: the tracking controller (section IV-B) of one vehicle"};
-  Options o;
-  hd::add_dds_options(app, o.dds);
-  app.add_option("--vehicle-id", o.vehicle_id, "Vehicle controlled")->capture_default_str();
-  app.add_option("--gains", o.gains, "Gains file of the library (helix controller gains --out)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--vehicle", o.vehicle, "Vehicle data file (YAML)")->capture_default_str();
-  app.add_option("--state-source", o.state_source,
-                 "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
-      ->check(CLI::IsMember({"estimate", "truth"}))
-      ->capture_default_str();
-  app.add_flag("--lock-step", o.lock_step,
-               "Answer each SimClock step once (idl/control.idl), with the state of that step");
-  app.add_option("--engage", o.engage,
-                 "Mode to enter unattended once possible (none | trim_hold | tracking)")
-      ->check(CLI::IsMember({"none", "trim_hold", "tracking"}))
-      ->capture_default_str();
-  app.add_option("--lockstep-wait", o.lockstep_wait,
-                 "Lock-step: wall seconds to wait for the state of step k after SimClock k")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-    hc::check_bounded(o.vehicle_id, "--vehicle-id");
-    ControllerService service(o, helix::vehicle::load_vehicle_file(o.vehicle),
-                              ctl::load_gain_schedule(o.gains));
-    return service.run();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "helix-controller: " << e.what() << std::endl;
-    return 1;
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run_service(argc, argv);
-  } catch (...) {
-    return 1;
-  }
+  Options o;
+  return hd::service_main(
+      argc, argv, "helix-controller",
+      "helix-controller: the tracking controller (section IV-B) of one vehicle",
+      [&](CLI::App& app) {
+        hd::add_dds_options(app, o.dds);
+        app.add_option("--vehicle-id", o.vehicle_id, "Vehicle controlled")->capture_default_str();
+        app.add_option("--gains", o.gains,
+                       "Gains file of the library (helix controller gains --out)")
+            ->required()
+            ->check(CLI::ExistingFile);
+        app.add_option("--vehicle", o.vehicle, "Vehicle data file (YAML)")->capture_default_str();
+        app.add_option("--state-source", o.state_source,
+                       "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
+            ->check(CLI::IsMember({"estimate", "truth"}))
+            ->capture_default_str();
+        app.add_flag(
+            "--lock-step", o.lock_step,
+            "Answer each SimClock step once (idl/control.idl), with the state of that step");
+        app.add_option("--engage", o.engage,
+                       "Mode to enter unattended once possible (none | trim_hold | tracking)")
+            ->check(CLI::IsMember({"none", "trim_hold", "tracking"}))
+            ->capture_default_str();
+        app.add_option("--lockstep-wait", o.lockstep_wait,
+                       "Lock-step: wall seconds to wait for the state of step k after SimClock k")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+      },
+      [&] {
+        hc::check_bounded(o.vehicle_id, "--vehicle-id");
+        ControllerService service(o, helix::vehicle::load_vehicle_file(o.vehicle),
+                                  ctl::load_gain_schedule(o.gains));
+        return service.run();
+      });
 }

@@ -5,6 +5,7 @@ add_library(helix_dds STATIC
   src/health_reporter.cpp
   src/participant.cpp
   src/qos_profiles.cpp
+  src/service_main.cpp
   src/shutdown.cpp
   src/topic_catalog.cpp
   src/topic_tap.cpp)

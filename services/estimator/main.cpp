@@ -16,6 +16,7 @@
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
+#include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "simPubSubTypes.h"
@@ -226,48 +227,35 @@ class EstimatorService {
   double clock_time_ = 0.0;
   std::string run_id_;
 };
-
-int run_service(int argc, char** argv) {
-  hd::block_shutdown_signals();
-  CLI::App app{
-      "helix-estimator: the state estimate (EKF, section IV-B) from the vehicle's sensors"};
-  Options options;
-  hd::add_dds_options(app, options.dds);
-  app.add_option("--vehicle-id", options.vehicle_id, "Vehicle whose sensors are fused")
-      ->capture_default_str();
-  app.add_option("--config", options.config,
-                 "Estimator YAML (deploy/estimator/default.yaml documents it)")
-      ->capture_default_str();
-  app.add_option("--silence-timeout", options.silence_timeout,
-                 "Wall seconds without an IMU sample before the health says DEGRADED")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--lockstep-grace", options.lockstep_grace,
-                 "Lock-step: seconds to wait for IMU sample k after SimClock k")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-    hc::check_bounded(options.vehicle_id, "--vehicle-id");
-    est::EstimatorConfig config = est::load_estimator_config(options.config);
-    config.vehicle_id = options.vehicle_id;
-    config.schema_version = helix::SCHEMA_VERSION;
-    EstimatorService service(options, config);
-    return service.run();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "helix-estimator: " << e.what() << std::endl;
-    return 1;
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run_service(argc, argv);
-  } catch (...) {
-    return 1;  // nothing else to say: even the message could not be printed
-  }
+  Options options;
+  return hd::service_main(
+      argc, argv, "helix-estimator",
+      "helix-estimator: the state estimate (EKF, section IV-B) from the vehicle's sensors",
+      [&](CLI::App& app) {
+        hd::add_dds_options(app, options.dds);
+        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle whose sensors are fused")
+            ->capture_default_str();
+        app.add_option("--config", options.config,
+                       "Estimator YAML (deploy/estimator/default.yaml documents it)")
+            ->capture_default_str();
+        app.add_option("--silence-timeout", options.silence_timeout,
+                       "Wall seconds without an IMU sample before the health says DEGRADED")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--lockstep-grace", options.lockstep_grace,
+                       "Lock-step: seconds to wait for IMU sample k after SimClock k")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+      },
+      [&] {
+        hc::check_bounded(options.vehicle_id, "--vehicle-id");
+        est::EstimatorConfig config = est::load_estimator_config(options.config);
+        config.vehicle_id = options.vehicle_id;
+        config.schema_version = helix::SCHEMA_VERSION;
+        EstimatorService service(options, config);
+        return service.run();
+      });
 }

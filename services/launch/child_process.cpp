@@ -92,9 +92,12 @@ Spawned spawn(const SpawnSpec& spec) {
     return {-1, std::string("cannot open /dev/null: ") + std::strerror(errno)};
   }
   std::vector<std::string> env_text;
+  env_text.reserve(spec.env.size());
   for (const auto& [key, value] : spec.env) env_text.push_back(key + "=" + value);
   std::vector<char*> argv;
   std::vector<char*> envp;
+  argv.reserve(spec.argv.size() + 1);
+  envp.reserve(env_text.size() + 1);
   for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
   for (const std::string& e : env_text) envp.push_back(const_cast<char*>(e.c_str()));
   argv.push_back(nullptr);

@@ -15,6 +15,7 @@
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
+#include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "primitives/trim_solver.hpp"
@@ -255,65 +256,63 @@ class SimService {
 }  // namespace
 
 int main(int argc, char** argv) {
-  hd::block_shutdown_signals();
-  CLI::App app{
-      "helix-sim: the simulated helicopter on the vehicle topics (real time or lock-step)"};
   Options options;
-  hd::add_dds_options(app, options.dds);
-  app.add_option("--vehicle", options.vehicle, "Vehicle data file")->capture_default_str();
-  app.add_option("--config", options.config,
-                 "Simulator YAML (deploy/sim/default.yaml documents it)")
-      ->capture_default_str();
-  app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
-      ->capture_default_str();
-  app.add_option("--speed", options.condition.speed, "Initial trim: speed, m/s")
-      ->capture_default_str();
-  app.add_option("--climb-rate", options.condition.climb_rate,
-                 "Initial trim: climb rate, m/s, positive up")
-      ->capture_default_str();
-  app.add_option("--turn-rate", options.condition.turn_rate,
-                 "Initial trim: turn rate, rad/s, positive right")
-      ->capture_default_str();
-  app.add_option("--altitude", options.condition.altitude, "Initial trim: altitude, m")
-      ->capture_default_str();
-  app.add_option("--mode", options.mode, "Timing: realtime (wall clock) or lockstep")
-      ->check(CLI::IsMember({"realtime", "lockstep"}))
-      ->capture_default_str();
-  app.add_option("--duration", options.duration, "Sim seconds to run; 0 = until SIGTERM")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--lockstep-timeout", options.lockstep_timeout,
-                 "Lock-step: seconds to wait for a step's command before giving up")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--run-id", options.run_id, "SimClock run id (default: <vehicle-id>-<UTC time>)");
-  app.add_option("--record", options.record, "Write the truth of every step to this flight log");
-  try {
-    app.parse(argc, argv);
-    hc::check_bounded(options.vehicle_id, "--vehicle-id");
-    if (options.run_id.empty()) {
-      options.run_id = default_run_id(options.vehicle_id);
-    }
-    hc::check_bounded(options.run_id, "--run-id");
-    const auto params = helix::vehicle::load_vehicle_file(options.vehicle);
-    const auto config = helix::sim::load_sim_config(options.config);
-    helix::vehicle::Environment env = config.environment;
-    helix::primitives::TrimSolverOptions trim_options;
-    trim_options.environment = env;
-    const auto trim = helix::primitives::solve_trim(
-        params, helix::primitives::TrimRequest{"initial", options.condition}, trim_options);
-    if (trim.status == helix::primitives::TrimStatus::kNotConverged ||
-        trim.status == helix::primitives::TrimStatus::kInvalidRequest) {
-      throw std::invalid_argument("initial trim refused: " + trim.reason);
-    }
-    if (!trim.ok())
-      std::cerr << "helix-sim: initial trim outside the envelope: " << trim.reason << std::endl;
-    SimService service(options, params, config, trim);
-    return service.run();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "helix-sim: " << e.what() << std::endl;
-    return 1;
-  }
+  return hd::service_main(
+      argc, argv, "helix-sim",
+      "helix-sim: the simulated helicopter on the vehicle topics (real time or lock-step)",
+      [&](CLI::App& app) {
+        hd::add_dds_options(app, options.dds);
+        app.add_option("--vehicle", options.vehicle, "Vehicle data file")->capture_default_str();
+        app.add_option("--config", options.config,
+                       "Simulator YAML (deploy/sim/default.yaml documents it)")
+            ->capture_default_str();
+        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
+            ->capture_default_str();
+        app.add_option("--speed", options.condition.speed, "Initial trim: speed, m/s")
+            ->capture_default_str();
+        app.add_option("--climb-rate", options.condition.climb_rate,
+                       "Initial trim: climb rate, m/s, positive up")
+            ->capture_default_str();
+        app.add_option("--turn-rate", options.condition.turn_rate,
+                       "Initial trim: turn rate, rad/s, positive right")
+            ->capture_default_str();
+        app.add_option("--altitude", options.condition.altitude, "Initial trim: altitude, m")
+            ->capture_default_str();
+        app.add_option("--mode", options.mode, "Timing: realtime (wall clock) or lockstep")
+            ->check(CLI::IsMember({"realtime", "lockstep"}))
+            ->capture_default_str();
+        app.add_option("--duration", options.duration, "Sim seconds to run; 0 = until SIGTERM")
+            ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+        app.add_option("--lockstep-timeout", options.lockstep_timeout,
+                       "Lock-step: seconds to wait for a step's command before giving up")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--run-id", options.run_id,
+                       "SimClock run id (default: <vehicle-id>-<UTC time>)");
+        app.add_option("--record", options.record,
+                       "Write the truth of every step to this flight log");
+      },
+      [&] {
+        hc::check_bounded(options.vehicle_id, "--vehicle-id");
+        if (options.run_id.empty()) {
+          options.run_id = default_run_id(options.vehicle_id);
+        }
+        hc::check_bounded(options.run_id, "--run-id");
+        const auto params = helix::vehicle::load_vehicle_file(options.vehicle);
+        const auto config = helix::sim::load_sim_config(options.config);
+        helix::vehicle::Environment env = config.environment;
+        helix::primitives::TrimSolverOptions trim_options;
+        trim_options.environment = env;
+        const auto trim = helix::primitives::solve_trim(
+            params, helix::primitives::TrimRequest{"initial", options.condition}, trim_options);
+        if (trim.status == helix::primitives::TrimStatus::kNotConverged ||
+            trim.status == helix::primitives::TrimStatus::kInvalidRequest) {
+          throw std::invalid_argument("initial trim refused: " + trim.reason);
+        }
+        if (!trim.ok())
+          std::cerr << "helix-sim: initial trim outside the envelope: " << trim.reason << std::endl;
+        SimService service(options, params, config, trim);
+        return service.run();
+      });
 }

@@ -9,6 +9,7 @@
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
+#include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "sim/flight_log.hpp"
 #include "vehicle/atmosphere.hpp"
@@ -114,32 +115,28 @@ class Replay {
 }  // namespace
 
 int main(int argc, char** argv) {
-  hd::block_shutdown_signals();
-  CLI::App app{"helix-replay: plays a recorded flight log on the vehicle topics"};
   Options options;
-  hd::add_dds_options(app, options.dds);
-  app.add_option("--log", options.log, "Flight log (CSV, as written by helix-sim --record)")
-      ->required();
-  app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
-      ->capture_default_str();
-  app.add_option("--rate-factor", options.rate_factor,
-                 "Playback speed: logged seconds per wall second")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--wait-for-reader", options.wait_for_reader,
-                 "Seconds to wait for a VehicleState reader before playing (0 = do not wait)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-    hc::check_bounded(options.vehicle_id, "--vehicle-id");
-    auto rows = helix::sim::read_flight_log(options.log);
-    Replay replay(options, std::move(rows));
-    return replay.run();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "helix-replay: " << e.what() << std::endl;
-    return 1;
-  }
+  return hd::service_main(
+      argc, argv, "helix-replay", "helix-replay: plays a recorded flight log on the vehicle topics",
+      [&](CLI::App& app) {
+        hd::add_dds_options(app, options.dds);
+        app.add_option("--log", options.log, "Flight log (CSV, as written by helix-sim --record)")
+            ->required();
+        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
+            ->capture_default_str();
+        app.add_option("--rate-factor", options.rate_factor,
+                       "Playback speed: logged seconds per wall second")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        app.add_option("--wait-for-reader", options.wait_for_reader,
+                       "Seconds to wait for a VehicleState reader before playing (0 = do not wait)")
+            ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
+      },
+      [&] {
+        hc::check_bounded(options.vehicle_id, "--vehicle-id");
+        auto rows = helix::sim::read_flight_log(options.log);
+        Replay replay(options, std::move(rows));
+        return replay.run();
+      });
 }

@@ -9,6 +9,7 @@
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
+#include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "libraryPubSubTypes.h"
@@ -109,21 +110,18 @@ class SmootherService {
 }  // namespace
 
 int main(int argc, char** argv) {
-  hd::block_shutdown_signals();
-  CLI::App app{"helix-smoother: way-point paths compatibilized with the motion library"};
   Options options;
-  hd::add_dds_options(app, options.dds);
-  app.add_option("--library-id", options.library_id, "Library to plan with (default: any)");
-  app.add_option("--max-waypoints", options.capacities.max_waypoints, "Capacity: way-points");
-  app.add_option("--max-samples", options.capacities.max_samples, "Capacity: goal samples");
-  try {
-    app.parse(argc, argv);
-    SmootherService service(options);
-    return service.run();
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "helix-smoother: " << e.what() << std::endl;
-    return 1;
-  }
+  return hd::service_main(
+      argc, argv, "helix-smoother",
+      "helix-smoother: way-point paths compatibilized with the motion library",
+      [&](CLI::App& app) {
+        hd::add_dds_options(app, options.dds);
+        app.add_option("--library-id", options.library_id, "Library to plan with (default: any)");
+        app.add_option("--max-waypoints", options.capacities.max_waypoints, "Capacity: way-points");
+        app.add_option("--max-samples", options.capacities.max_samples, "Capacity: goal samples");
+      },
+      [&] {
+        SmootherService service(options);
+        return service.run();
+      });
 }

@@ -21,8 +21,8 @@ std::string host_name() {
 }
 }  // namespace
 
-HealthReporter::HealthReporter(Participant& participant, std::string service,
-                               std::string vehicle_id, std::chrono::milliseconds period)
+HealthReporter::HealthReporter(Participant& participant, const std::string& service,
+                               const std::string& vehicle_id, std::chrono::milliseconds period)
     : writer_(participant, std::string(helix::TOPIC_HEALTH), TopicClass::kHealth),
       period_(period),
       started_(std::chrono::steady_clock::now()) {

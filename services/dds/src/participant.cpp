@@ -97,7 +97,7 @@ fdds::DataReaderQos Participant::reader_qos(const std::string& profile) {
   return qos;
 }
 
-fdds::Topic& Participant::topic_for(const std::string& name, fdds::TypeSupport type) {
+fdds::Topic& Participant::topic_for(const std::string& name, const fdds::TypeSupport& type) {
   if (auto it = topics_.find(name); it != topics_.end()) {
     if (it->second->get_type_name() != type.get_type_name()) {
       throw DdsError("topic '" + name + "' already exists with type '" +

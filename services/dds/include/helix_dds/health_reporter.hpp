@@ -17,7 +17,8 @@ namespace helix::dds {
 
 class HealthReporter {
  public:
-  HealthReporter(Participant& participant, std::string service, std::string vehicle_id,
+  HealthReporter(Participant& participant, const std::string& service,
+                 const std::string& vehicle_id,
                  std::chrono::milliseconds period = std::chrono::milliseconds(1000));
   ~HealthReporter();
   HealthReporter(const HealthReporter&) = delete;

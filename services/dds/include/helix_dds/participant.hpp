@@ -51,7 +51,7 @@ class Participant {
 
  private:
   eprosima::fastdds::dds::Topic& topic_for(const std::string& name,
-                                           eprosima::fastdds::dds::TypeSupport type);
+                                           const eprosima::fastdds::dds::TypeSupport& type);
 
   int domain_id_;
   std::string qos_file_;
