@@ -52,7 +52,7 @@ template <class T>
 Geodetic<T> geodetic_from_ned(const Vec3<T>& r_ned, const Geodetic<T>& origin) {
   using std::cos;
   const T h0 = origin.altitude;
-  Geodetic<T> p;
+  Geodetic<T> p{};
   p.latitude = origin.latitude + r_ned.x() / (meridian_radius(origin.latitude) + h0);
   p.longitude =
       wrap_angle(origin.longitude + r_ned.y() / ((prime_vertical_radius(origin.latitude) + h0) *

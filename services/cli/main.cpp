@@ -5,7 +5,9 @@
 
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"helix: way-point paths smoothed with motion primitives, and flown"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(HELIX_VERSION));
@@ -36,4 +38,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    return 1;  // not even the message could be printed
+  }
 }
