@@ -10,8 +10,8 @@
 #   6. the paper's experiment: the reference mission flown compatibilized, with instant switches
 #      and cosine-blended, with and without noise, by the tracking controller; report.md and
 #      Figs. 7-12 in build/main/experiment/ (docs/experiment.md);
-#   7. the compatibilized flight again by the five services over DDS, recorded, and its figures
-#      recomputed from the recording, with the pipeline's speed.
+#   7. the same six flights by the five services over DDS, each recorded, and the report and
+#      figures recomputed from the recordings, with the pipeline's speed.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -96,24 +96,67 @@ done
 python3 "$ROOT/deploy/report/figures.py" "$RUN"
 "$HELIX" report "$RUN"
 
-echo "== 7. The same compatibilized flight by the five services over DDS (deploy/experiment/system.yaml)"
+echo "== 7. The same six flights by the five services over DDS (deploy/experiment/system.yaml)"
+# Each flight: helix launch starts the recorder and the five services, waits for their health,
+# sends the mission as a path request and tracks it to the end, then stops everything. The
+# report is recomputed from each run's recording alone (helix record export), not from any
+# process's state.
 export PATH="$BUILD/services/cli:$BUILD/services/library-server:$BUILD/services/smoother:\
 $BUILD/services/sim:$BUILD/services/estimator:$BUILD/services/controller:$PATH"
 DIST="$OUT/experiment-dds"
 rm -rf "$DIST"
-START=$(date +%s.%N)
-"$HELIX" launch "$ROOT/deploy/experiment/system.yaml" --domain "${HELIX_DOMAIN_ID:-42}" \
-  --run-dir "$DIST/launch" --var library="$LIBRARY" --var gains="$GAINS" --var mode=compatibilized
-WALL=$(python3 -c "import time; print(time.time() - $START)")
-"$HELIX" record export "$DIST/launch/run.helixrec" --out "$DIST/export" >/dev/null
-mkdir -p "$DIST/report/compatibilized-noise"
-cp "$DIST/export/flight.csv" "$DIST/report/compatibilized-noise/flight.csv"
-SIM_TIME=$(tail -n 1 "$DIST/export/flight.csv" | cut -d, -f1)
-SPEED=$(python3 -c "print(round($SIM_TIME / $WALL, 1))")
-cat >"$DIST/report/compatibilized-noise/run.json" <<JSON
-{"plan": "compatibilized", "noise": true, "feedback": "estimate", "cosine_support": 0,
- "n_max": 1.5, "plan_time": 0, "gains": "$GAINS", "source": "five services over DDS, recorded",
- "speed": $SPEED}
-JSON
-"$HELIX" report "$DIST/report" | grep -E "^\| (run|compatibilized-noise) "
-echo "pipeline speed: $SIM_TIME s simulated in $(printf '%.1f' "$WALL") s wall (launch included): ${SPEED}x"
+SUPPORT=$(python3 -c "import json; print(json.load(open('$RUN/cosine-noise/run.json'))['cosine_support'])")
+SIM_TOTAL=0
+WALL_TOTAL=0
+for mode in compatibilized instant cosine; do
+  for noise in noise quiet; do
+    SIM_CONFIG="$ROOT/deploy/sim/default.yaml"
+    FEEDBACK=estimate
+    if [ "$noise" = quiet ]; then SIM_CONFIG="$ROOT/deploy/sim/quiet.yaml"; FEEDBACK=truth; fi
+    LAUNCH="$DIST/launch/$mode-$noise"
+    mkdir -p "$LAUNCH"
+    # The sim starts in the plan's first trim (as the in-process flights start on its first
+    # sample): the instant and cosine plans start in climb_30, not at the mission's 20 m/s.
+    read -r SPEED CLIMB < <(python3 -c "import json, math
+v = json.load(open('$OUT/reference-$mode.json'))['samples'][0]['v_ned']
+print(repr(math.hypot(*v)), repr(-v[2]))")
+    START=$(date +%s.%N)
+    if ! "$HELIX" launch "$ROOT/deploy/experiment/system.yaml" --domain "${HELIX_DOMAIN_ID:-42}" \
+        --run-dir "$LAUNCH" --var library="$LIBRARY" --var gains="$GAINS" --var mode="$mode" \
+        --var cosine_support="$SUPPORT" --var sim_config="$SIM_CONFIG" \
+        --var state_source="$FEEDBACK" --var initial_speed="$SPEED" \
+        --var initial_climb_rate="$CLIMB" >"$LAUNCH/launch.out" 2>&1; then
+      # A controller FAILSAFE ends the track job: the flight diverged, which the report shows.
+      if ! grep -q "FAILSAFE at sim step" "$LAUNCH/launch.out"; then
+        cat "$LAUNCH/launch.out"
+        echo "the $mode flight ($noise) over DDS failed: its logs are in $LAUNCH/logs"
+        exit 1
+      fi
+      echo "the $mode flight ($noise) over DDS ended in the controller's FAILSAFE"
+    fi
+    WALL=$(python3 -c "import time; print(time.time() - $START)")
+    FLIGHT="$DIST/report/$mode-$noise"
+    "$HELIX" record export "$LAUNCH/run.helixrec" --out "$FLIGHT" >/dev/null
+    SIM_TIME=$(tail -n 1 "$FLIGHT/flight.csv" | cut -d, -f1)
+    python3 - "$LAUNCH/plan.json" "$FLIGHT/run.json" "$mode" "$noise" "$FEEDBACK" "$GAINS" \
+        "$SIM_TIME" "$WALL" <<'PY'
+import json, sys
+plan_file, out, mode, noise, feedback, gains, sim_time, wall = sys.argv[1:]
+plan = json.load(open(plan_file))
+speed = round(float(sim_time) / float(wall), 1)
+json.dump({"plan": mode, "noise": noise == "noise", "feedback": feedback,
+           "cosine_support": plan["cosine_support"], "n_max": 1.5,
+           "plan_time": plan["total_time"], "gains": gains,
+           "source": "five services over DDS, recorded", "speed": speed},
+          open(out, "w"), indent=1)
+print(f"flown over DDS: {mode} ({noise}): {float(sim_time):.1f} s simulated in "
+      f"{float(wall):.1f} s wall, launch included: {speed}x")
+PY
+    SIM_TOTAL=$(python3 -c "print($SIM_TOTAL + $SIM_TIME)")
+    WALL_TOTAL=$(python3 -c "print($WALL_TOTAL + $WALL)")
+  done
+done
+python3 "$ROOT/deploy/report/figures.py" "$DIST/report"
+"$HELIX" report "$DIST/report"
+python3 -c "print('pipeline speed: %.0f s simulated in %.0f s wall (six launches included): %.1fx'
+  % ($SIM_TOTAL, $WALL_TOTAL, $SIM_TOTAL / $WALL_TOTAL))"

@@ -16,12 +16,16 @@ vars:
   gains: ~                   # LQR output gains file (helix controller gains), required
   mission: ${system_dir}/../missions/reference.yaml
   mode: compatibilized       # compatibilized | instant | cosine
+  cosine_support: "2.0"      # s, support of (70)-(71) in cosine mode (main.sh: the largest)
   vehicle_id: lynx-1
   vehicle: ${system_dir}/../../libcore/vehicle/data/lynx.yaml
-  sim_config: ${system_dir}/../sim/default.yaml   # ../sim/quiet.yaml-like files for Fig. 10
+  sim_config: ${system_dir}/../sim/default.yaml   # ../sim/quiet.yaml: Fig. 10, no turbulence
   estimator_config: ${system_dir}/../estimator/default.yaml
   state_source: estimate     # estimate | truth: what the controller feeds back
-  initial_speed: "20"        # m/s, the sim's initial trim: the reference mission's initial_speed
+  # The sim's initial trim: the plan's first (the compatibilized reference plan starts level at
+  # its initial_speed; the instant and cosine baselines start in their first trim, climb_30).
+  initial_speed: "20"        # m/s, |v|
+  initial_climb_rate: "0"    # m/s, positive up
 processes:
   - name: recorder           # every topic of the run, for the report (docs/recording.md)
     executable: helix
@@ -38,7 +42,8 @@ processes:
   - name: sim
     executable: helix-sim
     args: [--mode, lockstep, --vehicle-id, "${vehicle_id}", --vehicle, "${vehicle}",
-           --config, "${sim_config}", --speed, "${initial_speed}", --lockstep-timeout, "60",
+           --config, "${sim_config}", --speed, "${initial_speed}", --climb-rate,
+           "${initial_climb_rate}", --lockstep-timeout, "60",
            --record, "${run_dir}/truth.log"]
     # In lock-step the sim stays STARTING until the controller's commands arrive: its heartbeat
     # from this process is enough.
@@ -58,8 +63,9 @@ processes:
 jobs:
   - name: plan
     executable: helix
-    args: [plan, --remote, --mission, "${mission}", --mode, "${mode}", --vehicle-id,
-           "${vehicle_id}", --timeout, "60", --out, "${run_dir}/plan.json"]
+    args: [plan, --remote, --mission, "${mission}", --mode, "${mode}", --cosine-support,
+           "${cosine_support}", --vehicle-id, "${vehicle_id}", --timeout, "60", --out,
+           "${run_dir}/plan.json"]
     timeout: 90
   - name: track              # until the plan is complete (FAILSAFE or the timeout: exit 1)
     executable: helix

@@ -45,12 +45,35 @@ target_compile_definitions(helix_test_sim_service PRIVATE
 add_dependencies(helix_test_sim_service helix-sim helix-replay helix_sim_driver)
 gtest_discover_tests(helix_test_sim_service DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS integration)
 
-# The reference mission on a Ceres-built library (about 3 min on one core: 8 maneuvers).
+# The subset of the paper's library the reference mission uses, built once (Ceres + CVODE, about
+# 3 min on one core) with its gains, for the tests that plan or fly on it (fixture subset_library).
+set(HELIX_SUBSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/subset-library)
+add_test(NAME integration.BuildSubsetLibrary
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_subset_library.sh $<TARGET_FILE:helix>
+          ${PROJECT_SOURCE_DIR} ${HELIX_SUBSET_DIR})
+set_tests_properties(integration.BuildSubsetLibrary PROPERTIES
+  FIXTURES_SETUP subset_library TIMEOUT 900 LABELS "integration;slow")
+
+# The reference mission planned on it in the three modes.
 add_test(NAME integration.ReferenceMissionOnACeresLibrary
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_mission_test.sh $<TARGET_FILE:helix>
-          ${PROJECT_SOURCE_DIR})
+          ${PROJECT_SOURCE_DIR} ${HELIX_SUBSET_DIR}/subset.helixlib)
 set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
-  TIMEOUT 900 LABELS "integration;slow")
+  FIXTURES_REQUIRED subset_library TIMEOUT 300 LABELS "integration;slow")
+
+# The experiment's system file flown by helix launch on a short mission (domains 190-191).
+add_executable(helix_test_experiment experiment_test.cpp)
+target_link_libraries(helix_test_experiment PRIVATE helix_test_support helix_flight
+  nlohmann_json::nlohmann_json GTest::gtest_main helix_warnings)
+target_compile_definitions(helix_test_experiment PRIVATE
+  HELIX_CLI_PATH="$<TARGET_FILE:helix>"
+  HELIX_SERVICE_PATH="$<TARGET_FILE_DIR:helix>:$<TARGET_FILE_DIR:helix-library-server>:$<TARGET_FILE_DIR:helix-smoother>:$<TARGET_FILE_DIR:helix-sim>:$<TARGET_FILE_DIR:helix-estimator>:$<TARGET_FILE_DIR:helix-controller>"
+  HELIX_SUBSET_DIR="${HELIX_SUBSET_DIR}"
+  HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(helix_test_experiment helix helix-library-server helix-smoother helix-sim
+  helix-estimator helix-controller)
+gtest_discover_tests(helix_test_experiment DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600
+  FIXTURES_REQUIRED subset_library LABELS "integration;slow")
 
 # helix-estimator in the lock-step loop with helix-sim (domain 160).
 add_executable(helix_estimator_probe estimator_probe.cpp)

@@ -15,8 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "launch_output.hpp"
 #include "process.hpp"
 
+using helix::test::expect_nothing_left;
+using helix::test::launched_pids;
 using helix::test::Process;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
@@ -48,29 +51,6 @@ std::string run_folder(const std::string& test, int domain) {
                helix::test::isolated_dds_env(domain));
   EXPECT_EQ(make.wait(60s), 0) << make.output();
   return dir.string();
-}
-
-// name -> pid of every process and job the launcher reports starting.
-std::map<std::string, int> started(const std::string& out) {
-  std::map<std::string, int> pids;
-  const std::regex line(R"((?:started|job) ([A-Za-z0-9_.-]+) \(pid (\d+)\))");
-  for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator();
-       ++it) {
-    pids[(*it)[1].str()] = std::stoi((*it)[2].str());
-  }
-  return pids;
-}
-
-// Nothing of the launcher's making runs any more: no leader and no member of its groups.
-void expect_nothing_left(const std::map<std::string, int>& pids) {
-  for (const auto& [name, pid] : pids) {
-    errno = 0;
-    EXPECT_EQ(kill(pid, 0), -1) << name << " (pid " << pid << ") still runs";
-    EXPECT_EQ(errno, ESRCH) << name;
-    errno = 0;
-    EXPECT_EQ(kill(-pid, 0), -1) << "process group " << pid << " of " << name << " not empty";
-    EXPECT_EQ(errno, ESRCH) << name;
-  }
 }
 
 std::string read(const std::string& path) {
@@ -130,7 +110,7 @@ TEST(Launch, StartsTheServicesByHealthAndPlansRemotely) {
   // Every process's log kept in the run folder.
   EXPECT_NE(read(run + "/logs/smoother.log").find("using library 'kinematic'"), std::string::npos);
   EXPECT_NE(read(run + "/logs/plan.log").find("ACCEPTED"), std::string::npos);
-  const auto pids = started(out);
+  const auto pids = launched_pids(out);
   EXPECT_EQ(pids.size(), 4u) << out;
   expect_nothing_left(pids);
   fs::remove_all(run);
@@ -142,7 +122,7 @@ TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
   const auto held = holding_launch(run, kDomain);
   Process& launch = *held;
   if (::testing::Test::HasFailure()) return;
-  const auto pids = started(launch.output());
+  const auto pids = launched_pids(launch.output());
   ASSERT_EQ(pids.count("smoother"), 1u) << launch.output();
   const int smoother = pids.at("smoother");
   ASSERT_EQ(kill(smoother, SIGKILL), 0);
@@ -156,7 +136,8 @@ TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
   EXPECT_NE(out.find("last lines of " + run + "/logs/smoother.log:\n"), std::string::npos) << out;
   EXPECT_NE(out.find("request 1 for 'lynx-1': accepted"), std::string::npos) << out;
   EXPECT_NE(out.find("stopped library-server: exited with status 0"), std::string::npos) << out;
-  expect_nothing_left(started(out));  // the hold job's shell and its background sleep included
+  expect_nothing_left(
+      launched_pids(out));  // the hold job's shell and its background sleep included
   fs::remove_all(run);
 }
 
@@ -172,7 +153,7 @@ TEST(Launch, SigintStopsEveryProcess) {
   EXPECT_NE(out.find("stopped by SIGINT"), std::string::npos) << out;
   EXPECT_NE(out.find("stopped smoother: exited with status 0"), std::string::npos) << out;
   EXPECT_NE(out.find("stopped library-server: exited with status 0"), std::string::npos) << out;
-  const auto pids = started(out);
+  const auto pids = launched_pids(out);
   EXPECT_EQ(pids.size(), 4u) << out;
   expect_nothing_left(pids);
   fs::remove_all(run);

@@ -1,17 +1,16 @@
 #!/usr/bin/env bash
-# The reference mission of section IV-C on a Ceres-built library: build the subset of the
-# paper's library it uses (helix library build: Ceres, CVODE verification), then plan it in the
-# three modes. Checked independently of the smoother from the JSON: the sampled path starts at
+# The reference mission of section IV-C on a Ceres-built library: the subset of the paper's
+# library it uses (the ctest fixture subset_library, build_subset_library.sh: Ceres, CVODE
+# verification), then planned in the three modes. Checked independently of the smoother from the JSON: the sampled path starts at
 # W0 and ends at the last way-point (closure < 1 mm), positions are continuous between samples
 # (no jump beyond V dt), and the planned load factor stays within the maneuvers' n_max.
 set -euo pipefail
 HELIX="$1"
 SOURCE="$2"
+LIBRARY="$3"
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
-"$HELIX" library build --definition "$SOURCE/tests/integration/data/reference-subset.yaml" \
-  --out "$WORK/subset.helixlib"
-"$HELIX" library info "$WORK/subset.helixlib" --json >"$WORK/info.json"
+"$HELIX" library info "$LIBRARY" --json >"$WORK/info.json"
 python3 - "$WORK/info.json" <<'PY'
 import json, sys
 lib = json.load(open(sys.argv[1]))
@@ -19,7 +18,7 @@ assert len(lib["trims"]) == 5, "trims: %d of 5" % len(lib["trims"])
 assert len(lib["maneuvers"]) == 8, "maneuvers: %d of 8 solved and verified" % len(lib["maneuvers"])
 PY
 for mode in compatibilized instant cosine; do
-  "$HELIX" plan --library "$WORK/subset.helixlib" --mission "$SOURCE/deploy/missions/reference.yaml" \
+  "$HELIX" plan --library "$LIBRARY" --mission "$SOURCE/deploy/missions/reference.yaml" \
     --mode "$mode" --json >"$WORK/$mode.json"
   python3 - "$WORK/$mode.json" "$mode" <<'PY'
 import json, math, sys
