@@ -108,6 +108,7 @@ rm -rf "$DIST"
 SUPPORT=$(python3 -c "import json; print(json.load(open('$RUN/cosine-noise/run.json'))['cosine_support'])")
 SIM_TOTAL=0
 WALL_TOTAL=0
+TRACK_TOTAL=0
 for mode in compatibilized instant cosine; do
   for noise in noise quiet; do
     SIM_CONFIG="$ROOT/deploy/sim/default.yaml"
@@ -138,25 +139,34 @@ print(repr(math.hypot(*v)), repr(-v[2]))")
     FLIGHT="$DIST/report/$mode-$noise"
     "$HELIX" record export "$LAUNCH/run.helixrec" --out "$FLIGHT" >/dev/null
     SIM_TIME=$(tail -n 1 "$FLIGHT/flight.csv" | cut -d, -f1)
-    python3 - "$LAUNCH/plan.json" "$FLIGHT/run.json" "$mode" "$noise" "$FEEDBACK" "$GAINS" \
-        "$SIM_TIME" "$WALL" <<'PY'
-import json, sys
-plan_file, out, mode, noise, feedback, gains, sim_time, wall = sys.argv[1:]
+    # run.json for helix report; the speed of the flight itself (the track job's span in the
+    # launcher's log: the five processes and the recorder in lock-step) and with the launch.
+    TRACK_WALL=$(python3 - "$LAUNCH/plan.json" "$FLIGHT/run.json" "$mode" "$noise" "$FEEDBACK" \
+        "$GAINS" "$SIM_TIME" "$WALL" "$LAUNCH/launch.log" <<'PY'
+import json, re, sys
+plan_file, out, mode, noise, feedback, gains, sim_time, wall, log = sys.argv[1:]
 plan = json.load(open(plan_file))
-speed = round(float(sim_time) / float(wall), 1)
+span = [float(m.group(1)) for m in re.finditer(r"\[launch +([0-9.]+) s\] job track ", open(log).read())]
+track = span[-1] - span[0]
+speed = round(float(sim_time) / track, 1)
 json.dump({"plan": mode, "noise": noise == "noise", "feedback": feedback,
            "cosine_support": plan["cosine_support"], "n_max": 1.5,
            "plan_time": plan["total_time"], "gains": gains,
            "source": "five services over DDS, recorded", "speed": speed},
           open(out, "w"), indent=1)
-print(f"flown over DDS: {mode} ({noise}): {float(sim_time):.1f} s simulated in "
-      f"{float(wall):.1f} s wall, launch included: {speed}x")
+print(f"flown over DDS: {mode} ({noise}): {float(sim_time):.1f} s simulated in {track:.1f} s "
+      f"wall: {speed}x ({float(sim_time) / float(wall):.1f}x with the launch, {float(wall):.1f} s)",
+      file=sys.stderr)
+print(track)
 PY
+)
     SIM_TOTAL=$(python3 -c "print($SIM_TOTAL + $SIM_TIME)")
     WALL_TOTAL=$(python3 -c "print($WALL_TOTAL + $WALL)")
+    TRACK_TOTAL=$(python3 -c "print($TRACK_TOTAL + $TRACK_WALL)")
   done
 done
 python3 "$ROOT/deploy/report/figures.py" "$DIST/report"
 "$HELIX" report "$DIST/report"
-python3 -c "print('pipeline speed: %.0f s simulated in %.0f s wall (six launches included): %.1fx'
-  % ($SIM_TOTAL, $WALL_TOTAL, $SIM_TOTAL / $WALL_TOTAL))"
+python3 -c "print('pipeline speed: %.0f s simulated in %.1f s wall flying: %.1fx; '
+  '%.1f s wall with the six launches: %.1fx'
+  % ($SIM_TOTAL, $TRACK_TOTAL, $SIM_TOTAL / $TRACK_TOTAL, $WALL_TOTAL, $SIM_TOTAL / $WALL_TOTAL))"

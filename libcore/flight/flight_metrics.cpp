@@ -59,7 +59,7 @@ FlightMetrics measure_flight(std::span<const FlightSample> samples, const Metric
   std::array<double, control::kOutputs> sum_y2{};
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const FlightSample& s = samples[k];
-    m.flight_time = s.t;
+    if (!m.completed) m.flight_time = s.t;
     m.completed = m.completed || s.trajectory_complete;
     if (s.scored) {
       const double dt = k + 1 < samples.size() ? samples[k + 1].t - s.t : mean_dt;

@@ -30,7 +30,7 @@ struct FlightMetrics {
   bool completed = false;  // the closest point reached the plan's end
   bool diverged = false;
   std::string divergence;        // what crossed its limit, and when
-  double flight_time = 0.0;      // s simulated (to the divergence, if any)
+  double flight_time = 0.0;      // s simulated to the plan's completion (or the divergence)
   double max_load_factor = 0.0;  // flown (truth), while scored
   double max_load_factor_goal = 0.0;
   double time_above_n_max = 0.0;                              // s with n > n_max, while scored

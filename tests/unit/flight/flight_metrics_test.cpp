@@ -57,6 +57,16 @@ TEST(FlightMetrics, TimeAboveNMaxIsTheSampleSpacingSummed) {
   EXPECT_NEAR(m.flight_time, 1.0, 1e-12);
 }
 
+// The hold after the plan's end lasts as long as its caller lets it (a distributed run: until
+// the launcher stops the processes): the flight time ends where the plan was complete.
+TEST(FlightMetrics, TheFlightTimeEndsWhenThePlanIsComplete) {
+  std::vector<FlightSample> s = level_flight(51);  // 1 s
+  for (std::size_t k = 40; k < s.size(); ++k) s[k].trajectory_complete = true;
+  const FlightMetrics m = measure_flight(s, {});
+  EXPECT_TRUE(m.completed);
+  EXPECT_NEAR(m.flight_time, 0.8, 1e-12);
+}
+
 TEST(FlightMetrics, CostOfAConstantErrorIsItsWeightedSquare) {
   std::vector<FlightSample> s = level_flight(20);
   MetricsOptions o;
