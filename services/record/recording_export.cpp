@@ -386,9 +386,10 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     row.mode = convert::from_idl(s.control_mode());
     row.trajectory_complete = s.trajectory_complete();
     row.scored = row.mode == control::ControlMode::kTracking && !row.trajectory_complete;
-    row.estimate_error = e != estimate_at.end()
-                             ? (convert::from_idl(e->second->r_ned()) - x.state.r_ned).norm()
-                             : 0.0;
+    // 0 on truth feedback, as in-process: the estimator is then outside the loop, and which of
+    // its estimates the recording holds depends on the machine's load.
+    row.estimate_error =
+        on_estimate ? (convert::from_idl(e->second->r_ned()) - x.state.r_ned).norm() : 0.0;
     if (!flown.empty() && !(row.t > flown.back().t)) continue;  // a repeated step: kept once
     flown.push_back(row);
   }

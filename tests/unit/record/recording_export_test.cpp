@@ -196,8 +196,9 @@ TEST_F(RecordingExport, FlightCsvJoinsTruthEstimateAndStatusPerStep) {
     EXPECT_EQ(at("theta0_mr"), 0.2);
     EXPECT_EQ(at("a1_goal"), 0.011);
     EXPECT_EQ(row.at(col("mode")), "tracking");
-    // No estimate recorded at step 1; elsewhere 0.5 m north and 1 m above the truth.
-    EXPECT_NEAR(at("estimate_error"), k == 1 ? 0.0 : std::sqrt(0.25 + 1.0), 1e-12);
+    // The estimate 0.5 m north and 1 m above the truth where it was fed back; 0 on the truth
+    // (step 1: none recorded; step 3: recorded but not the feedback), as in-process.
+    EXPECT_NEAR(at("estimate_error"), on_truth ? 0.0 : std::sqrt(0.25 + 1.0), 1e-12);
   }
 }
 
