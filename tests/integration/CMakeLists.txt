@@ -121,8 +121,7 @@ target_link_libraries(helix_test_launch_integration PRIVATE helix_test_support G
   helix_warnings)
 target_compile_definitions(helix_test_launch_integration PRIVATE
   HELIX_CLI_PATH="$<TARGET_FILE:helix>"
-  HELIX_LIBRARY_SERVER_PATH="$<TARGET_FILE:helix-library-server>"
-  HELIX_SMOOTHER_PATH="$<TARGET_FILE:helix-smoother>"
+  HELIX_SERVICE_PATH="$<TARGET_FILE_DIR:helix>:$<TARGET_FILE_DIR:helix-library-server>:$<TARGET_FILE_DIR:helix-smoother>"
   HELIX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(helix_test_launch_integration helix helix-library-server helix-smoother)
 gtest_discover_tests(helix_test_launch_integration DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120

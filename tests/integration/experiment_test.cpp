@@ -13,9 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,18 +36,10 @@ const std::string kSubset = HELIX_SUBSET_DIR;  // library + gains of the fixture
 const std::string kSystem = kSource + "/deploy/experiment/system.yaml";
 
 std::map<std::string, std::string> launch_env(int domain) {
-  auto env = helix::test::isolated_dds_env(domain);
-  const char* path = std::getenv("PATH");
-  env["PATH"] = HELIX_SERVICE_PATH + std::string(":") + (path ? path : "/usr/bin:/bin");
-  return env;
+  return helix::test::launch_env(domain, HELIX_SERVICE_PATH);
 }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read(const fs::path& path) { return helix::test::read_text(path.string()); }
 
 // The plan's first trim, where the sim starts (as in-process flights start on the first sample):
 // {speed |v|, climb rate}, from the same library planned here.

@@ -6,12 +6,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include <cerrno>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,13 +28,7 @@ const std::string kSystem = kSource + "/tests/integration/data/launch-plan.yaml"
 
 // The DDS isolation of every test, and the services found on PATH as the system file names them.
 std::map<std::string, std::string> launch_env(int domain) {
-  auto env = helix::test::isolated_dds_env(domain);
-  const char* path = std::getenv("PATH");
-  env["PATH"] = fs::path(HELIX_CLI_PATH).parent_path().string() + ":" +
-                fs::path(HELIX_LIBRARY_SERVER_PATH).parent_path().string() + ":" +
-                fs::path(HELIX_SMOOTHER_PATH).parent_path().string() + ":" +
-                (path ? path : "/usr/bin:/bin");
-  return env;
+  return helix::test::launch_env(domain, HELIX_SERVICE_PATH);
 }
 
 // A run folder holding the kinematic library the system file's server serves.
@@ -53,12 +43,7 @@ std::string run_folder(const std::string& test, int domain) {
   return dir.string();
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read(const std::string& path) { return helix::test::read_text(path); }
 
 double json_number(const std::string& out, const std::string& key) {
   const auto at = out.find("\"" + key + "\": ");
