@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# RelWithDebInfo keeps line tables (-g1: backtraces, perf and sanitizer reports keep file:line)
+# rather than full -g, which costs 35-120 % more compile time on the Jet-heavy files (measured on
+# linearize.cpp 23 s -> 51 s); -DHELIX_FULL_DEBUG_INFO=ON for variables and types in a debugger.
+option(HELIX_FULL_DEBUG_INFO "Full -g in RelWithDebInfo instead of line tables (-g1)" OFF)
+if(NOT HELIX_FULL_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
+
 set(HELIX_SANITIZE "" CACHE STRING "Comma-separated sanitizers for every target, e.g. address,undefined")
 if(HELIX_SANITIZE)
   add_compile_options(-fsanitize=${HELIX_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

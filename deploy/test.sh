@@ -1,21 +1,34 @@
 #!/usr/bin/env bash
-# Runs the whole suite (unit, integration, format check) with ctest on the build
-# made by deploy/setup.sh. Every DDS test isolates itself on its own domain id,
-# so the suite runs in parallel.
-#   deploy/test.sh               the whole suite (what CI runs)
-#   deploy/test.sh --sanitize    builds build-asan with address,undefined sanitizers
-#                                and runs the unit tests there
+# Runs the whole suite (unit, integration, format, clang-tidy, house rules) with ctest on the
+# build made by deploy/setup.sh, then the sanitizer pass. Every DDS test isolates itself on its
+# own domain id, so the suite runs in parallel.
+#   deploy/test.sh               the suite, then the sanitizer pass (what CI runs)
+#   deploy/test.sh --suite       the suite only
+#   deploy/test.sh --sanitize    the sanitizer pass only: build-asan with the address and
+#                                undefined-behaviour sanitizers (-O1, line tables), its unit tests
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
 export SKIP_DEFAULT_XML_FILE=1
 export ROS_DISCOVERY_SERVER=
-if [ "${1:-}" = "--sanitize" ]; then
-  BUILD="$ROOT/build-asan"
-  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DHELIX_SANITIZE=address,undefined
-  cmake --build "$BUILD" -j"$(nproc)"
-  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" -L unit
-  exit 0
-fi
-ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600
+
+suite() {
+  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600
+}
+
+sanitize() {
+  local asan="$ROOT/build-asan"
+  cmake -S "$ROOT" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DHELIX_SANITIZE=address,undefined \
+    -DHELIX_CLANG_TIDY=OFF >/dev/null
+  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L unit
+}
+
+case "${1:-}" in
+  --suite) suite ;;
+  --sanitize) sanitize ;;
+  "") suite && sanitize ;;
+  *) echo "usage: deploy/test.sh [--suite|--sanitize]" >&2; exit 2 ;;
+esac

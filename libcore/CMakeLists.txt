@@ -13,3 +13,12 @@ add_subdirectory(control)
 add_subdirectory(evaluation)
 add_subdirectory(flight)
 add_subdirectory(launch)
+
+# The module names, in that order, for the unit tests' folders (tests/unit).
+get_property(module_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
+set(HELIX_LIBCORE_MODULES "")
+foreach(dir IN LISTS module_dirs)
+  get_filename_component(module ${dir} NAME)
+  list(APPEND HELIX_LIBCORE_MODULES ${module})
+endforeach()
+set(HELIX_LIBCORE_MODULES ${HELIX_LIBCORE_MODULES} PARENT_SCOPE)

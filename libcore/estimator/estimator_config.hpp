@@ -32,6 +32,8 @@ struct ImuModel {
   int frozen_samples = 2;           // FAILED after this many bit-identical repeats (0 = off)
   double max_angular_rate = 35.0;   // rad/s, range check (2000 deg/s)
   double max_specific_force = 160;  // m/s^2, range check (16 g)
+
+  bool operator==(const ImuModel&) const = default;
 };
 
 struct GnssModel {
@@ -48,6 +50,8 @@ struct GnssModel {
   double reset_after = 5.0;                     // s of continuous rejection -> reset to GNSS
   double max_position = 1.0e6;                  // m from the origin, range check
   double max_velocity = 150.0;                  // m/s, range check
+
+  bool operator==(const GnssModel&) const = default;
 };
 
 struct HeadingModel {
@@ -57,6 +61,8 @@ struct HeadingModel {
   double bias_walk = 1e-6;  // rad/sqrt(s)
   double gate = 3.0;        // sigma (PX4 EKF2_HDG_GATE)
   double timeout = 2.0;     // s without a fused heading -> DEGRADED
+
+  bool operator==(const HeadingModel&) const = default;
 };
 
 struct AirDataModel {
@@ -70,6 +76,8 @@ struct AirDataModel {
   double max_airspeed = 150.0;   // m/s, range check
   double min_altitude = -1000.0, max_altitude = 20000.0;  // m, range check
   double timeout = 2.0;  // s without a fused baro altitude -> DEGRADED
+
+  bool operator==(const AirDataModel&) const = default;
 };
 
 // Horizontal wind as a first-order Gauss-Markov process per NED axis (stationary sd, correlation
@@ -77,11 +85,15 @@ struct AirDataModel {
 struct WindModel {
   double sd = 1.1;                 // m/s
   double correlation_time = 10.0;  // s; 0 = random walk of intensity sd / sqrt(s)
+
+  bool operator==(const WindModel&) const = default;
 };
 
 struct InitModel {
   double tilt_sd = 0.0175;      // rad, roll and pitch from the specific force (trim assumption)
   double max_sample_age = 0.5;  // s, heading / air data within this of the first fix
+
+  bool operator==(const InitModel&) const = default;
 };
 
 // State machine thresholds on the 1-sigma bounds (max over the block's axes).
@@ -89,6 +101,8 @@ struct StatusThresholds {
   double ok_position_sd = 10.0, fail_position_sd = 1000.0;  // m, horizontal
   double ok_velocity_sd = 1.0, fail_velocity_sd = 20.0;     // m/s
   double ok_attitude_sd = 0.05, fail_attitude_sd = 0.3;     // rad
+
+  bool operator==(const StatusThresholds&) const = default;
 };
 
 struct EstimatorConfig {
@@ -106,6 +120,8 @@ struct EstimatorConfig {
   WindModel wind;
   InitModel init;
   StatusThresholds status;
+
+  bool operator==(const EstimatorConfig&) const = default;
 };
 
 // A bad configuration; what() names the field, e.g. "est.yaml: gnss.position_gate: must be > 0".

@@ -9,17 +9,6 @@
 namespace helix::flight {
 namespace {
 
-control::VehicleEstimate truth_estimate(const sim::Truth& t) {
-  control::VehicleEstimate e;
-  e.t = t.time;
-  e.r_ned = t.state.r_ned;
-  e.v_ned = t.velocity_ned;
-  e.omega_body = t.state.omega_body;
-  e.attitude = t.state.attitude;
-  e.valid = true;
-  return e;
-}
-
 control::VehicleEstimate estimate_of(const estimator::Estimate& x) {
   control::VehicleEstimate e;
   e.t = x.time;
@@ -32,6 +21,17 @@ control::VehicleEstimate estimate_of(const estimator::Estimate& x) {
 }
 
 }  // namespace
+
+control::VehicleEstimate truth_estimate(const sim::Truth& t) {
+  control::VehicleEstimate e;
+  e.t = t.time;
+  e.r_ned = t.state.r_ned;
+  e.v_ned = t.velocity_ned;
+  e.omega_body = t.state.omega_body;
+  e.attitude = t.state.attitude;
+  e.valid = true;
+  return e;
+}
 
 FlightResult fly_plan(const vehicle::VehicleParams& params, const library::MotionLibrary& library,
                       const control::GainSchedule& gains, const sim::SimConfig& sim_config,

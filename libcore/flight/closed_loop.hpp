@@ -17,6 +17,9 @@
 
 namespace helix::flight {
 
+// The controller's view of the vehicle when the truth is fed back: valid, without error.
+control::VehicleEstimate truth_estimate(const sim::Truth& truth);
+
 struct FlightOptions {
   DivergenceLimits divergence;
   double extra_time = 10.0;  // s flown after the plan's end (arrival trim held)

@@ -15,6 +15,8 @@ struct Euler321 {
   T psi = T(0);
   T theta = T(0);
   T phi = T(0);
+
+  bool operator==(const Euler321&) const = default;
 };
 
 // alpha = R(psi e3) R(theta e2) R(phi e1) = R_{E->B}, a_E = alpha a_B; alpha_33 = cos theta cos

@@ -1,5 +1,4 @@
-// The motion library of section II-D: exact comparison of trims (24) and maneuvers (26-30),
-// and the look-ups the smoother uses to chain primitives (34-62).
+// The motion library of section II-D: the look-ups the smoother uses to chain primitives (34-62).
 #include "library/motion_library.hpp"
 
 #include <algorithm>
@@ -9,19 +8,6 @@
 
 namespace helix::library {
 namespace {
-
-bool same(const vehicle::FlightCondition& a, const vehicle::FlightCondition& b) {
-  return a.speed == b.speed && a.climb_rate == b.climb_rate && a.turn_rate == b.turn_rate &&
-         a.altitude == b.altitude && a.sideslip == b.sideslip;
-}
-
-bool same(const vehicle::Controls<double>& a, const vehicle::Controls<double>& b) {
-  return a.a1 == b.a1 && a.b1 == b.b1 && a.theta0_mr == b.theta0_mr && a.theta0_tr == b.theta0_tr;
-}
-
-bool same(const kinematics::Euler321<double>& a, const kinematics::Euler321<double>& b) {
-  return a.psi == b.psi && a.theta == b.theta && a.phi == b.phi;
-}
 
 template <class Item>
 std::uint32_t next_id(const std::vector<Item>& items, const char* kind) {
@@ -42,30 +28,6 @@ vehicle::State<double> Trim::state(double altitude) const {
   x.attitude = attitude;
   x.r_ned = Vec3d(0.0, 0.0, -altitude);
   return x;
-}
-
-bool Trim::operator==(const Trim& o) const {
-  return id == o.id && name == o.name && same(condition, o.condition) && v_body == o.v_body &&
-         omega_body == o.omega_body && same(attitude, o.attitude) && same(controls, o.controls) &&
-         power_required == o.power_required && load_factor == o.load_factor && report == o.report;
-}
-
-bool ManeuverSample::operator==(const ManeuverSample& o) const {
-  return t == o.t && r_local == o.r_local && v_body == o.v_body && omega_body == o.omega_body &&
-         same(attitude, o.attitude) && same(controls, o.controls) && load_factor == o.load_factor;
-}
-
-bool Maneuver::operator==(const Maneuver& o) const {
-  return id == o.id && name == o.name && from_trim == o.from_trim && to_trim == o.to_trim &&
-         duration == o.duration && delta_r_local == o.delta_r_local &&
-         delta_rotation == o.delta_rotation && delta_chi == o.delta_chi &&
-         max_load_factor == o.max_load_factor && n_max == o.n_max && report == o.report &&
-         verification == o.verification && samples == o.samples;
-}
-
-bool MotionLibrary::operator==(const MotionLibrary& o) const {
-  return library_id == o.library_id && vehicle_name == o.vehicle_name && revision == o.revision &&
-         trims == o.trims && maneuvers == o.maneuvers;
 }
 
 const Trim* MotionLibrary::find_trim(std::uint32_t id) const {

@@ -60,7 +60,7 @@ struct Trim {
   bool is_level() const { return condition.climb_rate == 0.0; }
   // The vehicle state flying this trim at `altitude`, over the origin with its heading psi.
   vehicle::State<double> state(double altitude) const;
-  bool operator==(const Trim& o) const;
+  bool operator==(const Trim&) const = default;
 };
 
 // One sample of a maneuver's history, in the local frame L (start at the origin heading
@@ -73,7 +73,7 @@ struct ManeuverSample {
   kinematics::Euler321<double> attitude{0, 0, 0};  // rad, relative to L
   vehicle::Controls<double> controls;              // rad
   double load_factor = 1.0;
-  bool operator==(const ManeuverSample& o) const;
+  bool operator==(const ManeuverSample&) const = default;
 };
 
 // The end state of a re-simulation of the maneuver (SUNDIALS CVODE from T_i with the
@@ -103,7 +103,7 @@ struct Maneuver {
   SolverReport report;
   ManeuverVerification verification;
   std::vector<ManeuverSample> samples;  // t = 0 ... Δt, first = T_i, last = T_j
-  bool operator==(const Maneuver& o) const;
+  bool operator==(const Maneuver&) const = default;
 };
 
 // The library: trims and maneuvers of one vehicle. Ids are unique within their kind.
@@ -131,8 +131,7 @@ class MotionLibrary {
   std::uint32_t next_maneuver_id() const;  // max id + 1
 
   // Exact, field by field (double ==: -0.0 == 0.0; NaN is never stored, see validate_library).
-
-  bool operator==(const MotionLibrary& o) const;
+  bool operator==(const MotionLibrary&) const = default;
 };
 
 }  // namespace helix::library

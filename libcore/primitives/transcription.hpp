@@ -57,37 +57,41 @@ Grid subdivide(const vehicle::VehicleParams& p, const vehicle::Environment& env,
 // the quadratic through w_k, w_c, w_k+1 (exactly what the collocation integrates).
 vehicle::Controls<double> control_at(const Grid& g, double t);
 
+// What every model residual below holds: the vehicle, its environment and the unknowns' scales.
+class ModelTerm {
+ protected:
+  ModelTerm(const vehicle::VehicleParams* p, const vehicle::Environment& env, const Scales& s)
+      : p_(p), env_(env), s_(s) {}
+  const vehicle::VehicleParams* p_;
+  vehicle::Environment env_;
+  Scales s_;
+};
+
 // (33b) as a Ceres residual over the scaled (X_k, w_k, X_k+1, w_k+1, w_c, Delta t): exact
 // Jacobian by the chain rule through the Hermite-Simpson midpoint, with df/dX from Jets.
-class HermiteSimpsonDefect final
-    : public ceres::SizedCostFunction<kNz, kNz, kNu, kNz, kNu, kNu, 1> {
+class HermiteSimpsonDefect final : public ceres::SizedCostFunction<kNz, kNz, kNu, kNz, kNu, kNu, 1>,
+                                   ModelTerm {
  public:
   HermiteSimpsonDefect(const vehicle::VehicleParams* p, const vehicle::Environment& env,
                        const Scales& s, int elements)
-      : p_(p), env_(env), s_(s), n_(elements) {}
+      : ModelTerm(p, env, s), n_(elements) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  const vehicle::VehicleParams* p_;
-  vehicle::Environment env_;
-  Scales s_;
   int n_;
 };
 
 // (26f) at a node, g <= 0 (scaled): load factor n <= n_max, power required <= available.
-class PathConstraint final : public ceres::SizedCostFunction<2, kNz> {
+class PathConstraint final : public ceres::SizedCostFunction<2, kNz>, ModelTerm {
  public:
   PathConstraint(const vehicle::VehicleParams* p, const vehicle::Environment& env, const Scales& s,
                  double n_max, double power_margin)
-      : p_(p), env_(env), s_(s), n_max_(n_max), power_margin_(power_margin) {}
+      : ModelTerm(p, env, s), n_max_(n_max), power_margin_(power_margin) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  const vehicle::VehicleParams* p_;
-  vehicle::Environment env_;
-  Scales s_;
   double n_max_;
   double power_margin_;
 };
@@ -96,18 +100,16 @@ class PathConstraint final : public ceres::SizedCostFunction<2, kNz> {
 // between two nodes), over the scaled (X_k, w_k, X_k+1, w_k+1, Delta t): exact Jacobian by the
 // chain rule through X_c = (X_k + X_k+1)/2 + h/8 (F_k - F_k+1). With the node constraints the
 // limits hold at every sample of the maneuver, not only at the nodes.
-class MidpointPathConstraint final : public ceres::SizedCostFunction<2, kNz, kNu, kNz, kNu, 1> {
+class MidpointPathConstraint final : public ceres::SizedCostFunction<2, kNz, kNu, kNz, kNu, 1>,
+                                     ModelTerm {
  public:
   MidpointPathConstraint(const vehicle::VehicleParams* p, const vehicle::Environment& env,
                          const Scales& s, int elements, double n_max, double power_margin)
-      : p_(p), env_(env), s_(s), n_(elements), n_max_(n_max), power_margin_(power_margin) {}
+      : ModelTerm(p, env, s), n_(elements), n_max_(n_max), power_margin_(power_margin) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  const vehicle::VehicleParams* p_;
-  vehicle::Environment env_;
-  Scales s_;
   int n_;
   double n_max_;
   double power_margin_;

@@ -92,6 +92,8 @@ struct ImuSample {
   bool valid = false;
   Vec3 specific_force_body = Vec3::Zero();  // m/s^2
   Vec3 angular_rate_body = Vec3::Zero();    // rad/s
+
+  bool operator==(const ImuSample&) const = default;
 };
 
 struct GnssSample {
@@ -100,6 +102,8 @@ struct GnssSample {
   bool valid = false;
   Vec3 position_ned = Vec3::Zero();  // m
   Vec3 velocity_ned = Vec3::Zero();  // m/s
+
+  bool operator==(const GnssSample&) const = default;
 };
 
 struct HeadingSample {
@@ -107,6 +111,8 @@ struct HeadingSample {
   double time = 0.0;
   bool valid = false;
   double heading = 0.0;  // rad, magnetic = true (no declination), (-pi, pi]
+
+  bool operator==(const HeadingSample&) const = default;
 };
 
 struct AirDataSample {
@@ -115,6 +121,8 @@ struct AirDataSample {
   bool valid = false;
   double airspeed = 0.0;       // m/s, true airspeed
   double baro_altitude = 0.0;  // m, positive up
+
+  bool operator==(const AirDataSample&) const = default;
 };
 
 struct SensorFrame {

@@ -44,6 +44,8 @@ struct PlanOptions {
   double cosine_support = 2.0;  // s, Δt of (70)-(71)
   double sample_period = 0.1;   // s, step of the goal trajectory
   bool sample = true;           // false: plan only (no goal trajectory)
+
+  bool operator==(const PlanOptions&) const = default;
 };
 
 enum class PrimitiveKind : std::uint8_t { kTrim, kManeuver };
@@ -181,6 +183,8 @@ struct GoalSample {
   vehicle::Controls<double> controls;
   double load_factor = 1.0;
   int primitive = -1;
+
+  bool operator==(const GoalSample&) const = default;
 };
 
 }  // namespace helix::smoother

@@ -31,6 +31,16 @@ T wake_immersion(const MainRotorParams& rotor, const DownwashParams& dw,
   return smoothstep((d - (l - r)) / dw.transition) * smoothstep(((l + r) - d) / dw.transition);
 }
 
+// A surface's loads with no air on it: no force, no moment, the angle its incidence.
+template <class T>
+SurfaceLoads<T> unloaded(const SurfaceParams& p) {
+  SurfaceLoads<T> out;
+  out.force_body.setZero();
+  out.moment_body.setZero();
+  out.angle = T(p.incidence);
+  return out;
+}
+
 // Tailplane: lift in the x-z plane; downwash w_down [m/s] is the air moving down at the surface.
 template <class T>
 SurfaceLoads<T> tailplane_loads(const SurfaceParams& p, const T& density,
@@ -38,10 +48,7 @@ SurfaceLoads<T> tailplane_loads(const SurfaceParams& p, const T& density,
                                 const kinematics::Vec3<T>& omega_body, const T& w_down) {
   using std::atan2;
   using std::sqrt;
-  SurfaceLoads<T> out;
-  out.force_body.setZero();
-  out.moment_body.setZero();
-  out.angle = T(p.incidence);
+  SurfaceLoads<T> out = unloaded<T>(p);
   const kinematics::Vec3<T> r = p.position_body.template cast<T>();
   const kinematics::Vec3<T> v = v_body + omega_body.cross(r);
   const T& u = v.x();
@@ -65,10 +72,7 @@ SurfaceLoads<T> fin_loads(const SurfaceParams& p, const T& density,
                           const kinematics::Vec3<T>& omega_body) {
   using std::atan2;
   using std::sqrt;
-  SurfaceLoads<T> out;
-  out.force_body.setZero();
-  out.moment_body.setZero();
-  out.angle = T(p.incidence);
+  SurfaceLoads<T> out = unloaded<T>(p);
   const kinematics::Vec3<T> r = p.position_body.template cast<T>();
   const kinematics::Vec3<T> v = v_body + omega_body.cross(r);
   const T& u = v.x();

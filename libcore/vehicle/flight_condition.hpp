@@ -10,6 +10,8 @@ struct FlightCondition {
   double turn_rate = 0.0;   // rad/s about e3 (down): positive turns right
   double altitude = 0.0;    // m
   double sideslip = 0.0;    // rad, piloting condition v_body . b2 = V sin(sideslip)
+
+  bool operator==(const FlightCondition&) const = default;
 };
 
 }  // namespace helix::vehicle

@@ -38,6 +38,8 @@ struct Controls {
   T b1 = T(0.0);
   T theta0_mr = T(0.0);
   T theta0_tr = T(0.0);
+
+  bool operator==(const Controls&) const = default;
 };
 
 // x_dot, member by member as State: attitude_dot holds (psi_dot, theta_dot, phi_dot) (26e).

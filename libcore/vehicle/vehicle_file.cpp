@@ -224,22 +224,28 @@ void read_mass(const Reader& rd, const YAML::Node& root, VehicleParams& p) {
   p.set_inertia(ixx, iyy, izz, ixz);
 }
 
+// The blade and flap properties the main and the tail rotor files share.
+template <class Rotor>
+void read_blades(const Reader& rd, const YAML::Node& n, const std::string& s, Rotor& r) {
+  r.blades = rd.count(n, s, "blades");
+  r.radius = rd.positive(n, s, "radius", Kind::kLength);
+  r.chord = rd.positive(n, s, "chord", Kind::kLength);
+  r.lift_slope = rd.positive(n, s, "lift_slope", Kind::kSlope);
+  r.twist = rd.scalar(n, s, "twist", Kind::kAngle);
+  r.delta0 = rd.positive(n, s, "delta0", Kind::kNone);
+  r.delta2 = rd.non_negative(n, s, "delta2", Kind::kNone);
+  r.flap_inertia = rd.positive(n, s, "flap_inertia", Kind::kInertia);
+  r.flap_spring = rd.non_negative(n, s, "flap_spring", Kind::kSpring);
+}
+
 void read_main_rotor(const Reader& rd, const YAML::Node& root, MainRotorParams& m) {
   const std::string s = "main_rotor";
   const YAML::Node n =
       rd.section(root, "", s,
                  {"blades", "radius", "chord", "omega", "lift_slope", "twist", "delta0", "delta2",
                   "flap_inertia", "flap_spring", "hinge_offset", "shaft_tilt", "hub_position"});
-  m.blades = rd.count(n, s, "blades");
-  m.radius = rd.positive(n, s, "radius", Kind::kLength);
-  m.chord = rd.positive(n, s, "chord", Kind::kLength);
+  read_blades(rd, n, s, m);
   m.omega = rd.positive(n, s, "omega", Kind::kRate);
-  m.lift_slope = rd.positive(n, s, "lift_slope", Kind::kSlope);
-  m.twist = rd.scalar(n, s, "twist", Kind::kAngle);
-  m.delta0 = rd.positive(n, s, "delta0", Kind::kNone);
-  m.delta2 = rd.non_negative(n, s, "delta2", Kind::kNone);
-  m.flap_inertia = rd.positive(n, s, "flap_inertia", Kind::kInertia);
-  m.flap_spring = rd.non_negative(n, s, "flap_spring", Kind::kSpring);
   m.hinge_offset = rd.non_negative(n, s, "hinge_offset", Kind::kLength);
   if (m.hinge_offset >= 0.5 * m.radius) rd.fail(s + ".hinge_offset", "must be below R/2");
   m.shaft_tilt = rd.scalar(n, s, "shaft_tilt", Kind::kAngle);
@@ -252,16 +258,8 @@ void read_tail_rotor(const Reader& rd, const YAML::Node& root, TailRotorParams& 
       rd.section(root, "", s,
                  {"blades", "radius", "chord", "gearing", "lift_slope", "twist", "delta0", "delta2",
                   "flap_inertia", "flap_spring", "tan_delta3", "cant", "hub_position"});
-  t.blades = rd.count(n, s, "blades");
-  t.radius = rd.positive(n, s, "radius", Kind::kLength);
-  t.chord = rd.positive(n, s, "chord", Kind::kLength);
+  read_blades(rd, n, s, t);
   t.gearing = rd.positive(n, s, "gearing", Kind::kNone);
-  t.lift_slope = rd.positive(n, s, "lift_slope", Kind::kSlope);
-  t.twist = rd.scalar(n, s, "twist", Kind::kAngle);
-  t.delta0 = rd.positive(n, s, "delta0", Kind::kNone);
-  t.delta2 = rd.non_negative(n, s, "delta2", Kind::kNone);
-  t.flap_inertia = rd.positive(n, s, "flap_inertia", Kind::kInertia);
-  t.flap_spring = rd.non_negative(n, s, "flap_spring", Kind::kSpring);
   t.k3 = rd.scalar(n, s, "tan_delta3", Kind::kNone);
   t.cant = rd.scalar(n, s, "cant", Kind::kAngle);
   t.hub_body = rd.vec3(n, s, "hub_position", Kind::kLength);

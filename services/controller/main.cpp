@@ -40,9 +40,7 @@ namespace hc = helix::convert;
 namespace ctl = helix::control;
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  hd::DdsCliOptions dds;
-  std::string vehicle_id = "lynx-1";
+struct Options : hd::VehicleServiceOptions {
   std::string gains;
   std::string vehicle = HELIX_CONTROLLER_DEFAULT_VEHICLE;
   std::string state_source = "estimate";
@@ -335,41 +333,39 @@ class ControllerService {
   Clock::time_point clock_arrived_{};
   std::uint64_t sequence_ = 0;
 };
+void declare_options(CLI::App& app, Options& o) {
+  hd::add_vehicle_service_options(app, o, "Vehicle controlled");
+  app.add_option("--gains", o.gains, "Gains file of the library (helix controller gains --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--vehicle", o.vehicle, "Vehicle data file (YAML)")->capture_default_str();
+  app.add_option("--state-source", o.state_source,
+                 "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
+      ->check(CLI::IsMember({"estimate", "truth"}))
+      ->capture_default_str();
+  app.add_flag("--lock-step", o.lock_step,
+               "Answer each SimClock step once (idl/control.idl), with the state of that step");
+  app.add_option("--engage", o.engage,
+                 "Mode to enter unattended once possible (none | trim_hold | tracking)")
+      ->check(CLI::IsMember({"none", "trim_hold", "tracking"}))
+      ->capture_default_str();
+  app.add_option("--lockstep-wait", o.lockstep_wait,
+                 "Lock-step: wall seconds to wait for the state of step k after SimClock k")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+int run(Options& o) {
+  ControllerService service(o, helix::vehicle::load_vehicle_file(o.vehicle),
+                            ctl::load_gain_schedule(o.gains));
+  return service.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-controller",
-      "helix-controller: the tracking controller (section IV-B) of one vehicle",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, o.dds);
-        app.add_option("--vehicle-id", o.vehicle_id, "Vehicle controlled")->capture_default_str();
-        app.add_option("--gains", o.gains,
-                       "Gains file of the library (helix controller gains --out)")
-            ->required()
-            ->check(CLI::ExistingFile);
-        app.add_option("--vehicle", o.vehicle, "Vehicle data file (YAML)")->capture_default_str();
-        app.add_option("--state-source", o.state_source,
-                       "estimate (helix/state_estimate) | truth (helix/vehicle_state, for tests)")
-            ->check(CLI::IsMember({"estimate", "truth"}))
-            ->capture_default_str();
-        app.add_flag(
-            "--lock-step", o.lock_step,
-            "Answer each SimClock step once (idl/control.idl), with the state of that step");
-        app.add_option("--engage", o.engage,
-                       "Mode to enter unattended once possible (none | trim_hold | tracking)")
-            ->check(CLI::IsMember({"none", "trim_hold", "tracking"}))
-            ->capture_default_str();
-        app.add_option("--lockstep-wait", o.lockstep_wait,
-                       "Lock-step: wall seconds to wait for the state of step k after SimClock k")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-      },
-      [&] {
-        hc::check_bounded(o.vehicle_id, "--vehicle-id");
-        ControllerService service(o, helix::vehicle::load_vehicle_file(o.vehicle),
-                                  ctl::load_gain_schedule(o.gains));
-        return service.run();
-      });
+      "helix-controller: the tracking controller (section IV-B) of one vehicle", declare_options,
+      run);
 }

@@ -30,9 +30,7 @@ namespace hc = helix::convert;
 namespace est = helix::estimator;
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  hd::DdsCliOptions dds;
-  std::string vehicle_id = "lynx-1";
+struct Options : hd::VehicleServiceOptions {
   std::string config = std::string(HELIX_ESTIMATOR_DEFAULT_CONFIG);
   double silence_timeout = 1.0;  // s of wall time without an IMU sample: health DEGRADED
   double lockstep_grace = 0.05;  // s to wait for IMU sample k after SimClock k
@@ -227,35 +225,34 @@ class EstimatorService {
   double clock_time_ = 0.0;
   std::string run_id_;
 };
+void declare_options(CLI::App& app, Options& options) {
+  hd::add_vehicle_service_options(app, options, "Vehicle whose sensors are fused");
+  app.add_option("--config", options.config,
+                 "Estimator YAML (deploy/estimator/default.yaml documents it)")
+      ->capture_default_str();
+  app.add_option("--silence-timeout", options.silence_timeout,
+                 "Wall seconds without an IMU sample before the health says DEGRADED")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--lockstep-grace", options.lockstep_grace,
+                 "Lock-step: seconds to wait for IMU sample k after SimClock k")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+int run(Options& options) {
+  est::EstimatorConfig config = est::load_estimator_config(options.config);
+  config.vehicle_id = options.vehicle_id;
+  config.schema_version = helix::SCHEMA_VERSION;
+  EstimatorService service(options, config);
+  return service.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-estimator",
       "helix-estimator: the state estimate (EKF, section IV-B) from the vehicle's sensors",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, options.dds);
-        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle whose sensors are fused")
-            ->capture_default_str();
-        app.add_option("--config", options.config,
-                       "Estimator YAML (deploy/estimator/default.yaml documents it)")
-            ->capture_default_str();
-        app.add_option("--silence-timeout", options.silence_timeout,
-                       "Wall seconds without an IMU sample before the health says DEGRADED")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--lockstep-grace", options.lockstep_grace,
-                       "Lock-step: seconds to wait for IMU sample k after SimClock k")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-      },
-      [&] {
-        hc::check_bounded(options.vehicle_id, "--vehicle-id");
-        est::EstimatorConfig config = est::load_estimator_config(options.config);
-        config.vehicle_id = options.vehicle_id;
-        config.schema_version = helix::SCHEMA_VERSION;
-        EstimatorService service(options, config);
-        return service.run();
-      });
+      declare_options, run);
 }

@@ -38,6 +38,30 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
   }
 }
 
+BuildEvent event(BuildEvent::Kind kind, std::size_t index, std::size_t total, std::string name) {
+  BuildEvent e;
+  e.kind = kind;
+  e.index = index;
+  e.total = total;
+  e.name = std::move(name);
+  return e;
+}
+
+// Solves one task: `solve` timed into the solution's report, an exception from it a
+// kNotConverged solution with its message; the event of the task filled from the solution.
+template <class Solution, class Solve>
+Solution solve_task(BuildEvent& e, Solve&& solve) {
+  Solution solution;
+  try {
+    solution = solve();
+  } catch (const std::exception& error) {
+    solution.status = decltype(solution.status)::kNotConverged;
+    solution.reason = error.what();
+  }
+  e.reason = solution.reason;
+  return solution;
+}
+
 }  // namespace
 
 BuildSummary build_library(const builder::LibraryDefinition& definition,
@@ -58,21 +82,11 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
   const std::size_t trim_count = definition.trims.size();
   std::vector<std::optional<library::Trim>> trims(trim_count);
   parallel_for(trim_count, threads, [&](std::size_t i) {
+    BuildEvent e = event(BuildEvent::Kind::kTrim, i + 1, trim_count, definition.trims[i].name);
     const auto t0 = Clock::now();
-    primitives::TrimSolution solution;
-    try {
-      solution = builder::solve_trim_spec(params, definition, i);
-    } catch (const std::exception& error) {
-      solution.status = primitives::TrimStatus::kNotConverged;
-      solution.reason = error.what();
-    }
+    auto solution = solve_task<primitives::TrimSolution>(
+        e, [&] { return builder::solve_trim_spec(params, definition, i); });
     solution.trim.report.solve_time = seconds_since(t0);
-    BuildEvent e;
-    e.kind = BuildEvent::Kind::kTrim;
-    e.index = i + 1;
-    e.total = trim_count;
-    e.name = definition.trims[i].name;
-    e.reason = solution.reason;
     e.report = solution.trim.report;
     if (solution.ok()) {
       solution.trim.name = definition.trims[i].name;
@@ -102,22 +116,14 @@ BuildSummary build_library(const builder::LibraryDefinition& definition,
   const auto specs = builder::maneuver_specs(definition, solved);
   std::vector<std::optional<library::Maneuver>> maneuvers(specs.size());
   parallel_for(specs.size(), threads, [&](std::size_t i) {
+    BuildEvent e =
+        event(BuildEvent::Kind::kManeuver, i + 1, specs.size(), specs[i].from + "->" + specs[i].to);
     const auto t0 = Clock::now();
-    primitives::ManeuverSolution solution;
-    try {
-      solution =
-          builder::solve_maneuver_spec(params, definition, find(specs[i].from), find(specs[i].to));
-    } catch (const std::exception& error) {
-      solution.status = primitives::ManeuverStatus::kNotConverged;
-      solution.reason = error.what();
-    }
+    auto solution = solve_task<primitives::ManeuverSolution>(e, [&] {
+      return builder::solve_maneuver_spec(params, definition, find(specs[i].from),
+                                          find(specs[i].to));
+    });
     solution.maneuver.report.solve_time = seconds_since(t0);
-    BuildEvent e;
-    e.kind = BuildEvent::Kind::kManeuver;
-    e.index = i + 1;
-    e.total = specs.size();
-    e.name = specs[i].from + "->" + specs[i].to;
-    e.reason = solution.reason;
     e.report = solution.maneuver.report;
     e.verification = solution.maneuver.verification;
     if (solution.ok()) {

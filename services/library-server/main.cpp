@@ -283,53 +283,53 @@ class LibraryServer {
   bool stopping_ = false;
 };
 
+void declare_options(CLI::App& app, Options& options) {
+  hd::add_dds_options(app, options.dds);
+  app.add_option("--library", options.library_file, "Library file to serve")->required();
+  app.add_option("--definition", options.definition,
+                 "Library definition: build the library file from it when it does not exist")
+      ->check(CLI::ExistingFile);
+  app.add_option("--vehicle", options.vehicle,
+                 "Vehicle data file for new primitives (default: the definition's)")
+      ->check(CLI::ExistingFile);
+  app.add_flag("--save", options.save, "Write the library file after every change");
+  app.add_option("--threads", options.threads, "Threads for a build (default: one per core)");
+}
+
+int run(Options& options) {
+  std::optional<hb::LibraryDefinition> definition;
+  if (!options.definition.empty()) {
+    definition = hb::load_definition(options.definition);
+  }
+  const std::string vehicle_file = !options.vehicle.empty()
+                                       ? options.vehicle
+                                       : (definition ? definition->vehicle_file : std::string());
+  if (vehicle_file.empty()) {
+    throw std::invalid_argument("--vehicle (or --definition) is needed to solve new primitives");
+  }
+  auto params = helix::vehicle::load_vehicle_file(vehicle_file);
+  helix::library::MotionLibrary library;
+  if (std::filesystem::exists(options.library_file)) {
+    library = helix::library::load_library(options.library_file);
+  } else if (definition) {
+    std::cout << "building " << options.library_file << " from " << options.definition << std::endl;
+    library =
+        helix::services::build_library(*definition, params, params.name, options.threads, nullptr)
+            .library;
+    helix::library::save_library(library, options.library_file);
+  } else {
+    throw std::invalid_argument("library file '" + options.library_file +
+                                "' does not exist and no --definition was given to build it");
+  }
+  LibraryServer server(options, std::move(library), std::move(params));
+  return server.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-library-server",
       "helix-library-server: serves a motion library over DDS and grows it on request",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, options.dds);
-        app.add_option("--library", options.library_file, "Library file to serve")->required();
-        app.add_option("--definition", options.definition,
-                       "Library definition: build the library file from it when it does not exist")
-            ->check(CLI::ExistingFile);
-        app.add_option("--vehicle", options.vehicle,
-                       "Vehicle data file for new primitives (default: the definition's)")
-            ->check(CLI::ExistingFile);
-        app.add_flag("--save", options.save, "Write the library file after every change");
-        app.add_option("--threads", options.threads, "Threads for a build (default: one per core)");
-      },
-      [&] {
-        std::optional<hb::LibraryDefinition> definition;
-        if (!options.definition.empty()) {
-          definition = hb::load_definition(options.definition);
-        }
-        const std::string vehicle_file =
-            !options.vehicle.empty() ? options.vehicle
-                                     : (definition ? definition->vehicle_file : std::string());
-        if (vehicle_file.empty()) {
-          throw std::invalid_argument(
-              "--vehicle (or --definition) is needed to solve new primitives");
-        }
-        auto params = helix::vehicle::load_vehicle_file(vehicle_file);
-        helix::library::MotionLibrary library;
-        if (std::filesystem::exists(options.library_file)) {
-          library = helix::library::load_library(options.library_file);
-        } else if (definition) {
-          std::cout << "building " << options.library_file << " from " << options.definition
-                    << std::endl;
-          library = helix::services::build_library(*definition, params, params.name,
-                                                   options.threads, nullptr)
-                        .library;
-          helix::library::save_library(library, options.library_file);
-        } else {
-          throw std::invalid_argument("library file '" + options.library_file +
-                                      "' does not exist and no --definition was given to build it");
-        }
-        LibraryServer server(options, std::move(library), std::move(params));
-        return server.run();
-      });
+      declare_options, run);
 }

@@ -26,6 +26,7 @@
 #include "vehicle/vehicle_file.hpp"
 #include "vehiclePubSubTypes.h"
 #include "vehicle_convert.hpp"
+#include "vehicle_writers.hpp"
 
 namespace {
 
@@ -33,11 +34,9 @@ namespace hd = helix::dds;
 namespace hc = helix::convert;
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  hd::DdsCliOptions dds;
+struct Options : hd::VehicleServiceOptions {
   std::string vehicle = std::string(HELIX_VEHICLE_DATA_DIR) + "/lynx.yaml";
   std::string config = std::string(HELIX_SIM_DEFAULT_CONFIG);
-  std::string vehicle_id = "lynx-1";
   helix::vehicle::FlightCondition condition;
   std::string mode = "realtime";
   double duration = 0.0;
@@ -73,11 +72,7 @@ class SimService {
         sim_(std::make_unique<helix::sim::Simulator>(params, config)),
         participant_(hd::participant_options(options.dds, "helix-sim/" + options.vehicle_id)),
         health_(participant_, "helix-sim/" + options.vehicle_id, options.vehicle_id),
-        state_writer_(participant_, helix::TOPIC_VEHICLE_STATE),
-        imu_writer_(participant_, helix::TOPIC_IMU),
-        gnss_writer_(participant_, helix::TOPIC_GNSS),
-        heading_writer_(participant_, helix::TOPIC_HEADING),
-        air_data_writer_(participant_, helix::TOPIC_AIR_DATA),
+        vehicle_(participant_),
         clock_writer_(participant_, helix::TOPIC_SIM_CLOCK),
         command_reader_(participant_, helix::TOPIC_ACTUATOR_COMMAND) {
     if (!options.record.empty()) {
@@ -187,19 +182,19 @@ class SimService {
   void publish(const helix::sim::StepOutput& out) {
     const std::string& id = options_.vehicle_id;
     const auto& sensors = sim_->config().sensors;
-    state_writer_.write(hc::to_idl(out.truth, id));
+    vehicle_.state.write(hc::to_idl(out.truth, id));
     if (out.sensors.imu.valid) {
-      imu_writer_.write(hc::to_idl(out.sensors.imu, id, imu_seq_++));
+      vehicle_.imu.write(hc::to_idl(out.sensors.imu, id, imu_seq_++));
     }
     if (out.sensors.gnss.valid) {
-      gnss_writer_.write(hc::to_idl(out.sensors.gnss, id, gnss_seq_++, sensors.gnss, origin_));
+      vehicle_.gnss.write(hc::to_idl(out.sensors.gnss, id, gnss_seq_++, sensors.gnss, origin_));
     }
     if (out.sensors.heading.valid) {
-      heading_writer_.write(hc::to_idl(out.sensors.heading, id, heading_seq_++, sensors.heading));
+      vehicle_.heading.write(hc::to_idl(out.sensors.heading, id, heading_seq_++, sensors.heading));
     }
     if (out.sensors.air_data.valid) {
-      air_data_writer_.write(hc::to_idl(out.sensors.air_data, id, air_data_seq_++,
-                                        sim_->config().environment.temperature_offset));
+      vehicle_.air_data.write(hc::to_idl(out.sensors.air_data, id, air_data_seq_++,
+                                         sim_->config().environment.temperature_offset));
     }
     clock_writer_.write(hc::to_idl_clock(out, run_id(), sim_->step_period(), lock_step_,
                                          helix::SIM_RUN_STATE_RUNNING, hd::wall_clock_now()));
@@ -222,7 +217,7 @@ class SimService {
     clock_writer_.write(hc::to_idl_clock(sim_->output(), run_id(), sim_->step_period(), lock_step_,
                                          helix::SIM_RUN_STATE_FINISHED, hd::wall_clock_now()));
     clock_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
-    state_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
+    vehicle_.state.wait_for_acknowledgments(std::chrono::seconds(2));
   }
 
   int fail(const std::string& reason) {
@@ -240,11 +235,7 @@ class SimService {
   std::unique_ptr<helix::sim::Simulator> sim_;
   hd::Participant participant_;
   hd::HealthReporter health_;
-  hd::Writer<helix::VehicleStatePubSubType> state_writer_;
-  hd::Writer<helix::ImuSamplePubSubType> imu_writer_;
-  hd::Writer<helix::GnssSamplePubSubType> gnss_writer_;
-  hd::Writer<helix::HeadingSamplePubSubType> heading_writer_;
-  hd::Writer<helix::AirDataSamplePubSubType> air_data_writer_;
+  helix::services::VehicleWriters vehicle_;
   hd::Writer<helix::SimClockPubSubType> clock_writer_;
   hd::Reader<helix::ActuatorCommandPubSubType> command_reader_;
   std::optional<helix::sim::FlightLogWriter> recorder_;
@@ -253,66 +244,63 @@ class SimService {
   bool stopping_ = false;
 };
 
+void declare_options(CLI::App& app, Options& options) {
+  hd::add_vehicle_service_options(app, options, "Vehicle id on the topics");
+  app.add_option("--vehicle", options.vehicle, "Vehicle data file")->capture_default_str();
+  app.add_option("--config", options.config,
+                 "Simulator YAML (deploy/sim/default.yaml documents it)")
+      ->capture_default_str();
+  app.add_option("--speed", options.condition.speed, "Initial trim: speed, m/s")
+      ->capture_default_str();
+  app.add_option("--climb-rate", options.condition.climb_rate,
+                 "Initial trim: climb rate, m/s, positive up")
+      ->capture_default_str();
+  app.add_option("--turn-rate", options.condition.turn_rate,
+                 "Initial trim: turn rate, rad/s, positive right")
+      ->capture_default_str();
+  app.add_option("--altitude", options.condition.altitude, "Initial trim: altitude, m")
+      ->capture_default_str();
+  app.add_option("--mode", options.mode, "Timing: realtime (wall clock) or lockstep")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+  app.add_option("--duration", options.duration, "Sim seconds to run; 0 = until SIGTERM")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--lockstep-timeout", options.lockstep_timeout,
+                 "Lock-step: seconds to wait for a step's command before giving up")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--run-id", options.run_id, "SimClock run id (default: <vehicle-id>-<UTC time>)");
+  app.add_option("--record", options.record, "Write the truth of every step to this flight log");
+}
+
+int run(Options& options) {
+  if (options.run_id.empty()) {
+    options.run_id = default_run_id(options.vehicle_id);
+  }
+  hc::check_bounded(options.run_id, "--run-id");
+  const auto params = helix::vehicle::load_vehicle_file(options.vehicle);
+  const auto config = helix::sim::load_sim_config(options.config);
+  helix::vehicle::Environment env = config.environment;
+  helix::primitives::TrimSolverOptions trim_options;
+  trim_options.environment = env;
+  const auto trim = helix::primitives::solve_trim(
+      params, helix::primitives::TrimRequest{"initial", options.condition}, trim_options);
+  if (trim.status == helix::primitives::TrimStatus::kNotConverged ||
+      trim.status == helix::primitives::TrimStatus::kInvalidRequest) {
+    throw std::invalid_argument("initial trim refused: " + trim.reason);
+  }
+  if (!trim.ok())
+    std::cerr << "helix-sim: initial trim outside the envelope: " << trim.reason << std::endl;
+  SimService service(options, params, config, trim);
+  return service.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-sim",
       "helix-sim: the simulated helicopter on the vehicle topics (real time or lock-step)",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, options.dds);
-        app.add_option("--vehicle", options.vehicle, "Vehicle data file")->capture_default_str();
-        app.add_option("--config", options.config,
-                       "Simulator YAML (deploy/sim/default.yaml documents it)")
-            ->capture_default_str();
-        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
-            ->capture_default_str();
-        app.add_option("--speed", options.condition.speed, "Initial trim: speed, m/s")
-            ->capture_default_str();
-        app.add_option("--climb-rate", options.condition.climb_rate,
-                       "Initial trim: climb rate, m/s, positive up")
-            ->capture_default_str();
-        app.add_option("--turn-rate", options.condition.turn_rate,
-                       "Initial trim: turn rate, rad/s, positive right")
-            ->capture_default_str();
-        app.add_option("--altitude", options.condition.altitude, "Initial trim: altitude, m")
-            ->capture_default_str();
-        app.add_option("--mode", options.mode, "Timing: realtime (wall clock) or lockstep")
-            ->check(CLI::IsMember({"realtime", "lockstep"}))
-            ->capture_default_str();
-        app.add_option("--duration", options.duration, "Sim seconds to run; 0 = until SIGTERM")
-            ->check(CLI::NonNegativeNumber)
-            ->capture_default_str();
-        app.add_option("--lockstep-timeout", options.lockstep_timeout,
-                       "Lock-step: seconds to wait for a step's command before giving up")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--run-id", options.run_id,
-                       "SimClock run id (default: <vehicle-id>-<UTC time>)");
-        app.add_option("--record", options.record,
-                       "Write the truth of every step to this flight log");
-      },
-      [&] {
-        hc::check_bounded(options.vehicle_id, "--vehicle-id");
-        if (options.run_id.empty()) {
-          options.run_id = default_run_id(options.vehicle_id);
-        }
-        hc::check_bounded(options.run_id, "--run-id");
-        const auto params = helix::vehicle::load_vehicle_file(options.vehicle);
-        const auto config = helix::sim::load_sim_config(options.config);
-        helix::vehicle::Environment env = config.environment;
-        helix::primitives::TrimSolverOptions trim_options;
-        trim_options.environment = env;
-        const auto trim = helix::primitives::solve_trim(
-            params, helix::primitives::TrimRequest{"initial", options.condition}, trim_options);
-        if (trim.status == helix::primitives::TrimStatus::kNotConverged ||
-            trim.status == helix::primitives::TrimStatus::kInvalidRequest) {
-          throw std::invalid_argument("initial trim refused: " + trim.reason);
-        }
-        if (!trim.ok())
-          std::cerr << "helix-sim: initial trim outside the envelope: " << trim.reason << std::endl;
-        SimService service(options, params, config, trim);
-        return service.run();
-      });
+      declare_options, run);
 }

@@ -15,6 +15,7 @@
 #include "vehicle/atmosphere.hpp"
 #include "vehiclePubSubTypes.h"
 #include "vehicle_convert.hpp"
+#include "vehicle_writers.hpp"
 
 namespace {
 
@@ -22,10 +23,8 @@ namespace hd = helix::dds;
 namespace hc = helix::convert;
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  hd::DdsCliOptions dds;
+struct Options : hd::VehicleServiceOptions {
   std::string log;
-  std::string vehicle_id = "lynx-1";
   double rate_factor = 1.0;
   double wait_for_reader = 0.0;
 };
@@ -37,16 +36,12 @@ class Replay {
         rows_(std::move(rows)),
         participant_(hd::participant_options(options.dds, "helix-replay/" + options.vehicle_id)),
         health_(participant_, "helix-replay/" + options.vehicle_id, options.vehicle_id),
-        state_writer_(participant_, helix::TOPIC_VEHICLE_STATE),
-        imu_writer_(participant_, helix::TOPIC_IMU),
-        gnss_writer_(participant_, helix::TOPIC_GNSS),
-        heading_writer_(participant_, helix::TOPIC_HEADING),
-        air_data_writer_(participant_, helix::TOPIC_AIR_DATA) {}
+        vehicle_(participant_) {}
 
   int run() {
     if (options_.wait_for_reader > 0.0 &&
-        !state_writer_.wait_for_matched(1, std::chrono::milliseconds(static_cast<long long>(
-                                               std::ceil(options_.wait_for_reader * 1000.0))))) {
+        !vehicle_.state.wait_for_matched(1, std::chrono::milliseconds(static_cast<long long>(
+                                                std::ceil(options_.wait_for_reader * 1000.0))))) {
       std::cerr << "helix-replay: no VehicleState reader matched within "
                 << options_.wait_for_reader << " s" << std::endl;
       return 1;
@@ -74,7 +69,7 @@ class Replay {
                                    helix::vehicle::kStandardGravity));
       ++sent;
     }
-    state_writer_.wait_for_acknowledgments(std::chrono::seconds(2));
+    vehicle_.state.wait_for_acknowledgments(std::chrono::seconds(2));
     std::cout << "replayed " << sent << " rows" << std::endl;
     return 0;
   }
@@ -84,17 +79,17 @@ class Replay {
   void publish(const helix::sim::Truth& truth) {
     const std::string& id = options_.vehicle_id;
     const double t = truth.time;
-    state_writer_.write(hc::to_idl(truth, id));
-    imu_writer_.write(hc::to_idl(
+    vehicle_.state.write(hc::to_idl(truth, id));
+    vehicle_.imu.write(hc::to_idl(
         helix::sim::ImuSample{0, t, true, truth.specific_force_body, truth.state.omega_body}, id,
         seq_));
-    gnss_writer_.write(
+    vehicle_.gnss.write(
         hc::to_idl(helix::sim::GnssSample{0, t, true, truth.state.r_ned, truth.velocity_ned}, id,
                    seq_, helix::sim::GnssConfig{}, helix::GeodeticPoint{}));
-    heading_writer_.write(
+    vehicle_.heading.write(
         hc::to_idl(helix::sim::HeadingSample{0, t, true, truth.state.attitude.psi}, id, seq_,
                    helix::sim::HeadingConfig{}));
-    air_data_writer_.write(
+    vehicle_.air_data.write(
         hc::to_idl(helix::sim::AirDataSample{0, t, true, truth.airspeed, -truth.state.r_ned.z()},
                    id, seq_, 0.0));
     ++seq_;
@@ -104,39 +99,34 @@ class Replay {
   std::vector<helix::sim::FlightLogRow> rows_;
   hd::Participant participant_;
   hd::HealthReporter health_;
-  hd::Writer<helix::VehicleStatePubSubType> state_writer_;
-  hd::Writer<helix::ImuSamplePubSubType> imu_writer_;
-  hd::Writer<helix::GnssSamplePubSubType> gnss_writer_;
-  hd::Writer<helix::HeadingSamplePubSubType> heading_writer_;
-  hd::Writer<helix::AirDataSamplePubSubType> air_data_writer_;
+  helix::services::VehicleWriters vehicle_;
   std::uint64_t seq_ = 0;
 };
+
+void declare_options(CLI::App& app, Options& options) {
+  hd::add_vehicle_service_options(app, options, "Vehicle id on the topics");
+  app.add_option("--log", options.log, "Flight log (CSV, as written by helix-sim --record)")
+      ->required();
+  app.add_option("--rate-factor", options.rate_factor,
+                 "Playback speed: logged seconds per wall second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--wait-for-reader", options.wait_for_reader,
+                 "Seconds to wait for a VehicleState reader before playing (0 = do not wait)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+int run(Options& options) {
+  auto rows = helix::sim::read_flight_log(options.log);
+  Replay replay(options, std::move(rows));
+  return replay.run();
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-replay", "helix-replay: plays a recorded flight log on the vehicle topics",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, options.dds);
-        app.add_option("--log", options.log, "Flight log (CSV, as written by helix-sim --record)")
-            ->required();
-        app.add_option("--vehicle-id", options.vehicle_id, "Vehicle id on the topics")
-            ->capture_default_str();
-        app.add_option("--rate-factor", options.rate_factor,
-                       "Playback speed: logged seconds per wall second")
-            ->check(CLI::PositiveNumber)
-            ->capture_default_str();
-        app.add_option("--wait-for-reader", options.wait_for_reader,
-                       "Seconds to wait for a VehicleState reader before playing (0 = do not wait)")
-            ->check(CLI::NonNegativeNumber)
-            ->capture_default_str();
-      },
-      [&] {
-        hc::check_bounded(options.vehicle_id, "--vehicle-id");
-        auto rows = helix::sim::read_flight_log(options.log);
-        Replay replay(options, std::move(rows));
-        return replay.run();
-      });
+      declare_options, run);
 }

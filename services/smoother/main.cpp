@@ -107,21 +107,23 @@ class SmootherService {
   std::unique_ptr<helix::smoother::Smoother> smoother_;
 };
 
+void declare_options(CLI::App& app, Options& options) {
+  hd::add_dds_options(app, options.dds);
+  app.add_option("--library-id", options.library_id, "Library to plan with (default: any)");
+  app.add_option("--max-waypoints", options.capacities.max_waypoints, "Capacity: way-points");
+  app.add_option("--max-samples", options.capacities.max_samples, "Capacity: goal samples");
+}
+
+int run(Options& options) {
+  SmootherService service(options);
+  return service.run();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  return hd::service_main(
+  return hd::service_main<Options>(
       argc, argv, "helix-smoother",
-      "helix-smoother: way-point paths compatibilized with the motion library",
-      [&](CLI::App& app) {
-        hd::add_dds_options(app, options.dds);
-        app.add_option("--library-id", options.library_id, "Library to plan with (default: any)");
-        app.add_option("--max-waypoints", options.capacities.max_waypoints, "Capacity: way-points");
-        app.add_option("--max-samples", options.capacities.max_samples, "Capacity: goal samples");
-      },
-      [&] {
-        SmootherService service(options);
-        return service.run();
-      });
+      "helix-smoother: way-point paths compatibilized with the motion library", declare_options,
+      run);
 }

@@ -30,35 +30,11 @@ const helix::library::Trim& level_20() {
   std::abort();
 }
 
-// Goal samples of level_20 flown north for `duration` s, one every 0.1 s.
-std::vector<helix::smoother::GoalSample> straight_plan(double duration) {
-  const helix::library::Trim& t = level_20();
-  std::vector<helix::smoother::GoalSample> samples;
-  for (double time = 0.0; time <= duration + 1e-9; time += 0.1) {
-    helix::smoother::GoalSample g;
-    g.t = time;
-    g.v_ned = t.v_ned();
-    g.r_ned = g.v_ned * time + helix::smoother::Vec3d(0, 0, -100);
-    g.v_body = t.v_body;
-    g.omega_body = t.omega_body;
-    g.attitude = t.attitude;
-    g.controls = t.controls;
-    g.load_factor = t.load_factor;
-    g.primitive = 0;
-    samples.push_back(g);
-  }
-  return samples;
-}
-
 void BM_TrackingControllerUpdate(benchmark::State& state) {
   const double duration = 600.0;
-  const auto samples = straight_plan(duration);
-  helix::smoother::PlannedPrimitive p;
-  p.kind = helix::smoother::PrimitiveKind::kTrim;
-  p.trim = &level_20();
-  p.id = level_20().id;
-  p.duration = duration;
-  const std::vector<helix::smoother::PlannedPrimitive> primitives{p};
+  const auto plan = helix::control::test::straight_plan(level_20(), duration);
+  const auto& samples = plan.samples;
+  const auto& primitives = plan.primitives;
   std::optional<ctl::TrackingController> c;
   ctl::VehicleEstimate e;
   e.valid = true;

@@ -18,27 +18,22 @@
 #include "controlPubSubTypes.h"
 #include "control_convert.hpp"
 #include "control_fixtures.hpp"
-#include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "libraryPubSubTypes.h"
 #include "library_convert.hpp"
 #include "process.hpp"
+#include "service_latency.hpp"
 #include "simPubSubTypes.h"
 #include "vehiclePubSubTypes.h"
 
-using helix::test::isolated_dds_env;
-using helix::test::Process;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 namespace hc = helix::convert;
 namespace hd = helix::dds;
 
 int main(int argc, char** argv) {
-  const std::size_t steps = argc > 1 ? std::stoul(argv[1]) : 3000;
-  const int domain = 171;
-  const auto env = isolated_dds_env(domain);
-  helix::test::adopt_env(env);
+  const helix::bench::ServiceBench bench(argc, argv, 3000, 171);
   const auto& lib = helix::control::test::trims();
   const std::string gains = (std::filesystem::temp_directory_path() /
                              ("helix-controller-bench-" + std::to_string(getpid()) + ".gains.yaml"))
@@ -48,12 +43,10 @@ int main(int argc, char** argv) {
   for (const auto& t : lib.trims) {
     if (t.name == "level_20") trim = &t;
   }
-  Process controller({HELIX_CONTROLLER_PATH, "--gains", gains, "--lock-step", "--engage",
-                      "trim_hold", "--lockstep-wait", "1"},
-                     env);
-  hd::DdsCliOptions dds;
-  dds.domain = domain;
-  hd::Participant participant(hd::participant_options(dds, "controller-bench"));
+  helix::test::Process controller({HELIX_CONTROLLER_PATH, "--gains", gains, "--lock-step",
+                                   "--engage", "trim_hold", "--lockstep-wait", "1"},
+                                  bench.env);
+  hd::Participant participant = helix::bench::participant_on(bench.domain, "controller-bench");
   hd::Writer<helix::MotionLibraryPubSubType> library(participant, helix::TOPIC_MOTION_LIBRARY);
   hd::Writer<helix::SimClockPubSubType> clock(participant, helix::TOPIC_SIM_CLOCK);
   hd::Writer<helix::StateEstimatePubSubType> estimates(participant, helix::TOPIC_STATE_ESTIMATE);
@@ -69,7 +62,7 @@ int main(int argc, char** argv) {
   std::vector<double> latency;
   helix::ActuatorCommand command;
   helix::control::ControlMode last_mode{};
-  for (std::uint64_t k = 0; k < steps; ++k) {
+  for (std::uint64_t k = 0; k < bench.count; ++k) {
     const double t = 0.02 * static_cast<double>(k);
     helix::SimClock c;
     c.schema_version(helix::SCHEMA_VERSION);
@@ -111,15 +104,11 @@ int main(int argc, char** argv) {
     latency.push_back(std::chrono::duration<double>(Clock::now() - start).count() * 1e6);
     last_mode = hc::from_idl(command.control_mode());
   }
-  std::vector<double> sorted = latency;
-  std::sort(sorted.begin(), sorted.end());
-  const auto at = [&sorted](double q) {
-    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
-  };
+  const helix::bench::Percentiles p = helix::bench::percentiles(latency);
   std::printf(
       "StateEstimate -> ActuatorCommand over DDS (loopback, lock-step, %zu steps, last mode %s): "
       "p50 %.0f us, p99 %.0f us, max %.0f us\n",
-      sorted.size(), helix::control::to_string(last_mode), at(0.5), at(0.99), sorted.back());
+      p.count, helix::control::to_string(last_mode), p.p50, p.p99, p.max);
   controller.terminate();
   std::filesystem::remove(gains);
   return controller.wait(10s) == 0 ? 0 : 1;

@@ -12,31 +12,24 @@
 
 #include "common_convert.hpp"
 #include "estimator_flight.hpp"
-#include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "process.hpp"
+#include "service_latency.hpp"
 #include "vehiclePubSubTypes.h"
 #include "vehicle_convert.hpp"
 
-using helix::test::isolated_dds_env;
-using helix::test::Process;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 namespace hc = helix::convert;
 namespace hd = helix::dds;
 
 int main(int argc, char** argv) {
-  const std::size_t samples = argc > 1 ? std::stoul(argv[1]) : 3000;
-  const int domain = 161;
-  const auto env = isolated_dds_env(domain);
-  helix::test::adopt_env(env);
+  const helix::bench::ServiceBench bench(argc, argv, 3000, 161);
   const helix::estimator::test::Recording flight = helix::estimator::test::record_flight(
       helix::sim::SimConfig{}, helix::estimator::EstimatorConfig{},
-      helix::evaluation::manoeuvring_scenario(), samples * 0.02 + 1.0);
-  Process estimator({HELIX_ESTIMATOR_PATH}, env);
-  hd::DdsCliOptions dds;
-  dds.domain = domain;
-  hd::Participant participant(hd::participant_options(dds, "estimator-bench"));
+      helix::evaluation::manoeuvring_scenario(), bench.count * 0.02 + 1.0);
+  helix::test::Process estimator({HELIX_ESTIMATOR_PATH}, bench.env);
+  hd::Participant participant = helix::bench::participant_on(bench.domain, "estimator-bench");
   hd::Writer<helix::ImuSamplePubSubType> imu(participant, helix::TOPIC_IMU);
   hd::Writer<helix::GnssSamplePubSubType> gnss(participant, helix::TOPIC_GNSS);
   hd::Writer<helix::HeadingSamplePubSubType> heading(participant, helix::TOPIC_HEADING);
@@ -55,7 +48,7 @@ int main(int argc, char** argv) {
   std::vector<double> latency;
   helix::StateEstimate e;
   for (const auto& step : flight.steps) {
-    if (latency.size() >= samples) break;
+    if (latency.size() >= bench.count) break;
     const auto& f = step.frame;
     if (f.heading.valid) heading.write(hc::to_idl(f.heading, id, seq[2]++, sensors.heading));
     if (f.air_data.valid) air_data.write(hc::to_idl(f.air_data, id, seq[3]++, 0.0));
@@ -77,15 +70,11 @@ int main(int argc, char** argv) {
     }
     latency.push_back(std::chrono::duration<double>(Clock::now() - start).count() * 1e6);
   }
-  std::vector<double> sorted = latency;
-  std::sort(sorted.begin(), sorted.end());
-  const auto at = [&sorted](double q) {
-    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
-  };
+  const helix::bench::Percentiles p = helix::bench::percentiles(latency);
   std::printf(
       "IMU sample -> StateEstimate over DDS (loopback, %zu samples, last status %d): p50 "
       "%.0f us, p99 %.0f us, max %.0f us\n",
-      sorted.size(), static_cast<int>(e.status()), at(0.5), at(0.99), sorted.back());
+      p.count, static_cast<int>(e.status()), p.p50, p.p99, p.max);
   estimator.terminate();
   return estimator.wait(10s) == 0 ? 0 : 1;
 }

@@ -14,6 +14,7 @@
 #include "kinematics/angle.hpp"
 #include "smoother/fillet.hpp"
 #include "smoother/kinematic_library.hpp"
+#include "smoother/mission_file.hpp"
 #include "smoother/smoother.hpp"
 
 namespace helix::smoother {
@@ -21,41 +22,26 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct BenchMission {
-  std::vector<Vec3d> waypoints;
-  std::vector<double> speeds;
-  double initial_speed = 30.0;
-  double final_speed = 30.0;
-  Mission mission() const {
-    Mission m;
-    m.waypoints_ned = waypoints;
-    m.speeds = speeds;
-    m.initial_speed = initial_speed;
-    m.final_speed = final_speed;
-    return m;
-  }
-};
-
 // Missions like the property test's: 3-8 way-points, turns of 5-175 degrees both ways, climbs
 // and descents, close and far way-points, speed changes.
-std::vector<BenchMission> random_missions(int count) {
+std::vector<MissionFile> random_missions(int count) {
   std::mt19937_64 rng(20070611);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double speeds[] = {20.0, 30.0, 40.0};
-  std::vector<BenchMission> missions;
+  std::vector<MissionFile> missions;
   for (int i = 0; i < count; ++i) {
-    BenchMission m;
+    MissionFile m;
     const int n = 3 + static_cast<int>(unit(rng) * 6);
     double chi = unit(rng) * kinematics::kTwoPi;
     Vec3d w = Vec3d::Zero();
-    m.waypoints.push_back(w);
+    m.waypoints_ned.push_back(w);
     for (int r = 0; r + 1 < n; ++r) {
       if (r > 0)
         chi += (unit(rng) < 0.5 ? 1 : -1) * (5.0 + 170.0 * unit(rng)) * kinematics::kPi / 180;
       const double length = unit(rng) < 0.3 ? 150 + 250 * unit(rng) : 400 + 2600 * unit(rng);
       const double dz = unit(rng) < 0.4 ? (unit(rng) < 0.5 ? -1 : 1) * (10 + 70 * unit(rng)) : 0.0;
       w += Vec3d(length * std::cos(chi), length * std::sin(chi), dz);
-      m.waypoints.push_back(w);
+      m.waypoints_ned.push_back(w);
       m.speeds.push_back(unit(rng) < 0.3 ? speeds[int(unit(rng) * 3) % 3]
                                          : (r == 0 ? 30.0 : m.speeds.back()));
     }
@@ -71,8 +57,8 @@ const library::MotionLibrary& bench_library() {
   return lib;
 }
 
-const std::vector<BenchMission>& bench_missions() {
-  static const std::vector<BenchMission> missions = random_missions(2000);
+const std::vector<MissionFile>& bench_missions() {
+  static const std::vector<MissionFile> missions = random_missions(2000);
   return missions;
 }
 
@@ -111,7 +97,7 @@ void BM_PlanPerWaypoint(benchmark::State& state) {
     plan_ns.clear();
     fillet_ns.clear();
     planned = 0;
-    for (const BenchMission& m : missions) {
+    for (const MissionFile& m : missions) {
       const Mission mission = m.mission();
       const long before = helix::test::allocation_count();
       bool ok = false;
@@ -120,13 +106,13 @@ void BM_PlanPerWaypoint(benchmark::State& state) {
       FilletResult fillet;
       const double t_fillet = time_ns(
           [&] {
-            fillet = plan_fillet(m.waypoints, m.speeds, 30.0 * kinematics::kPi / 180, arcs);
+            fillet = plan_fillet(m.waypoints_ned, m.speeds, 30.0 * kinematics::kPi / 180, arcs);
             benchmark::DoNotOptimize(fillet);
           },
           5);
       if (!ok) continue;
       ++planned;
-      const double n = static_cast<double>(m.waypoints.size());
+      const double n = static_cast<double>(m.waypoints_ned.size());
       plan_ns.push_back(t_plan / n);
       fillet_ns.push_back(t_fillet / n);
     }

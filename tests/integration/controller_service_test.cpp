@@ -11,23 +11,17 @@
 #include <memory>
 #include <string>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
+using namespace helix::test::executables;
+
 namespace {
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kServer = HELIX_LIBRARY_SERVER_PATH;
-const std::string kSmoother = HELIX_SMOOTHER_PATH;
-const std::string kSim = HELIX_SIM_PATH;
-const std::string kEstimator = HELIX_ESTIMATOR_PATH;
-const std::string kController = HELIX_CONTROLLER_PATH;
-const std::string kClient = HELIX_PATH_CLIENT_PATH;
-const std::string kProbe = HELIX_CONTROLLER_PROBE_PATH;
-const std::string kSource = HELIX_SOURCE_DIR;
 constexpr int kDomain = 170;
 
 double figure(const std::string& out, const std::string& before) {
@@ -51,9 +45,9 @@ TEST(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
     Process design({kHelix, "controller", "gains", "--library", library, "--out", gains}, env);
     ASSERT_EQ(design.wait(60s), 0) << design.output();
   }
-  Process server(
-      {kServer, "--library", library, "--vehicle", kSource + "/libcore/vehicle/data/lynx.yaml"},
-      env);
+  Process server({kLibraryServer, "--library", library, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml"},
+                 env);
   Process smoother({kSmoother}, env);
   // --engage tracking: the lock-step loop runs far faster than a person (or a CLI) reacts.
   Process controller({kController, "--gains", gains, "--lock-step", "--engage", "tracking"}, env);
@@ -62,14 +56,14 @@ TEST(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
   ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
 
   // 300 m north at 20 m/s, 50 m up: one level_20 trim (the library has no maneuvers).
-  Process client({kClient, "--request-id", "5", "--waypoints", "0,0,-50;300,0,-50", "--speeds",
+  Process client({kPathClient, "--request-id", "5", "--waypoints", "0,0,-50;300,0,-50", "--speeds",
                   "20", "--initial-speed", "20", "--final-speed", "20"},
                  env);
   ASSERT_EQ(client.wait(30s), 0) << client.output();
   ASSERT_NE(client.output().find("status ACCEPTED"), std::string::npos) << client.output();
   ASSERT_TRUE(controller.wait_for_output("plan 5:", 10s)) << controller.output();
 
-  Process probe({kProbe, "lynx-1", "90"}, env);
+  Process probe({kControllerProbe, "lynx-1", "90"}, env);
   ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
   Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
                "--lockstep-timeout", "30", "--duration", "600", "--run-id", "controller-test"},

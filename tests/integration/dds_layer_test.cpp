@@ -7,16 +7,16 @@
 #include <fstream>
 #include <string>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
-namespace {
+using namespace helix::test::executables;
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kProbe = HELIX_PROBE_PATH;
+namespace {
 
 std::string temp_file(const std::string& content) {
   char tmpl[] = "/tmp/helix-qos-XXXXXX";
@@ -29,9 +29,9 @@ std::string temp_file(const std::string& content) {
 
 TEST(DdsLayer, LateJoiningReaderReceivesPlannedTrajectoryIdentically) {
   const auto env = isolated_dds_env(101);
-  Process writer({kProbe, "write-trajectory", "--points", "2000", "--hold-ms", "30000"}, env);
+  Process writer({kDdsProbe, "write-trajectory", "--points", "2000", "--hold-ms", "30000"}, env);
   ASSERT_TRUE(writer.wait_for_output("written 2000 samples", 15s)) << writer.output();
-  Process reader({kProbe, "read-trajectory", "--points", "2000", "--timeout-ms", "15000"}, env);
+  Process reader({kDdsProbe, "read-trajectory", "--points", "2000", "--timeout-ms", "15000"}, env);
   EXPECT_EQ(reader.wait(20s), 0) << reader.output();
   EXPECT_NE(reader.output().find("received identical trajectory, 2000 samples"), std::string::npos)
       << reader.output();
@@ -41,10 +41,10 @@ TEST(DdsLayer, LateJoiningReaderReceivesPlannedTrajectoryIdentically) {
 }
 
 TEST(DdsLayer, ReaderOnAnotherDomainReceivesNothing) {
-  Process writer({kProbe, "write-trajectory", "--points", "10", "--hold-ms", "30000"},
+  Process writer({kDdsProbe, "write-trajectory", "--points", "10", "--hold-ms", "30000"},
                  isolated_dds_env(102));
   ASSERT_TRUE(writer.wait_for_output("written", 15s)) << writer.output();
-  Process reader({kProbe, "read-trajectory", "--points", "10", "--timeout-ms", "2000"},
+  Process reader({kDdsProbe, "read-trajectory", "--points", "10", "--timeout-ms", "2000"},
                  isolated_dds_env(103));
   EXPECT_EQ(reader.wait(15s), 3) << reader.output();
   writer.terminate();

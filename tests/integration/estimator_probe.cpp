@@ -28,9 +28,7 @@ namespace hc = helix::convert;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-struct Options {
-  hd::DdsCliOptions dds;
-  std::string vehicle_id = "lynx-1";
+struct Options : hd::VehicleServiceOptions {
   std::uint64_t steps = 3000;
   double timeout = 30.0;      // s without progress
   double watch_health = 0.0;  // s to watch the estimator's health after the last answer
@@ -211,8 +209,7 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"estimator-probe: the controller's seat in a lock-step loop with helix-estimator"};
   Options o;
-  hd::add_dds_options(app, o.dds);
-  app.add_option("--vehicle-id", o.vehicle_id);
+  hd::add_vehicle_service_options(app, o, "Vehicle whose estimates are checked");
   app.add_option("--steps", o.steps, "Steps to answer");
   app.add_option("--timeout", o.timeout, "s without progress");
   app.add_option("--watch-health", o.watch_health, "s to time the estimator's health afterwards");

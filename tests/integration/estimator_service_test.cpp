@@ -9,17 +9,16 @@
 #include <memory>
 #include <string>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
-namespace {
+using namespace helix::test::executables;
 
-const std::string kSim = HELIX_SIM_PATH;
-const std::string kEstimator = HELIX_ESTIMATOR_PATH;
-const std::string kProbe = HELIX_ESTIMATOR_PROBE_PATH;
+namespace {
 
 double figure(const std::string& out, const std::string& before) {
   const auto at = out.find(before);
@@ -34,7 +33,7 @@ TEST(EstimatorService, LockStepEstimateStaysWithinItsBoundsAndNoticesTheSimDying
       std::vector<std::string>{kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "150",
                                "--lockstep-timeout", "60", "--run-id", "estimator-test"},
       env);
-  Process probe({kProbe, "--steps", "3000", "--watch-health", "10"}, env);
+  Process probe({kEstimatorProbe, "--steps", "3000", "--watch-health", "10"}, env);
   ASSERT_TRUE(probe.wait_for_output("stopped answering", 180s))
       << probe.output() << "\n--- sim\n"
       << sim->output() << "\n--- estimator\n"

@@ -18,25 +18,22 @@
 #include <utility>
 #include <vector>
 
+#include "executables.hpp"
 #include "flight/flight_csv.hpp"
 #include "launch_output.hpp"
 #include "process.hpp"
 
-using helix::test::expect_nothing_left;
-using helix::test::launched_pids;
-using helix::test::Process;
+using namespace helix::test;
+using namespace helix::test::executables;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kSource = HELIX_SOURCE_DIR;
-const std::string kSubset = HELIX_SUBSET_DIR;  // library + gains of the fixture
 const std::string kSystem = kSource + "/deploy/experiment/system.yaml";
 
 std::map<std::string, std::string> launch_env(int domain) {
-  return helix::test::launch_env(domain, HELIX_SERVICE_PATH);
+  return helix::test::launch_env(domain, kServicePath);
 }
 
 std::string read(const fs::path& path) { return helix::test::read_text(path.string()); }
@@ -44,7 +41,7 @@ std::string read(const fs::path& path) { return helix::test::read_text(path.stri
 // The plan's first trim, where the sim starts (as in-process flights start on the first sample):
 // {speed |v|, climb rate}, from the same library planned here.
 std::pair<double, double> first_trim(const std::string& mode, int domain) {
-  Process plan({kHelix, "plan", "--library", kSubset + "/subset.helixlib", "--mission",
+  Process plan({kHelix, "plan", "--library", kSubsetDir + "/subset.helixlib", "--mission",
                 kSource + "/deploy/missions/reference.yaml", "--mode", mode, "--json"},
                helix::test::isolated_dds_env(domain));
   EXPECT_EQ(plan.wait(60s), 0) << plan.output();
@@ -65,9 +62,9 @@ std::vector<std::string> launch_args(const fs::path& run, int domain, const std:
           "--domain",
           std::to_string(domain),
           "--var",
-          "library=" + kSubset + "/subset.helixlib",
+          "library=" + kSubsetDir + "/subset.helixlib",
           "--var",
-          "gains=" + kSubset + "/subset.gains.yaml",
+          "gains=" + kSubsetDir + "/subset.gains.yaml",
           "--var",
           "mode=" + mode,
           "--var",

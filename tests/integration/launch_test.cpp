@@ -11,24 +11,22 @@
 #include <string>
 #include <vector>
 
+#include "executables.hpp"
 #include "launch_output.hpp"
 #include "process.hpp"
 
-using helix::test::expect_nothing_left;
-using helix::test::launched_pids;
-using helix::test::Process;
+using namespace helix::test;
+using namespace helix::test::executables;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kSource = HELIX_SOURCE_DIR;
 const std::string kSystem = kSource + "/tests/integration/data/launch-plan.yaml";
 
 // The DDS isolation of every test, and the services found on PATH as the system file names them.
 std::map<std::string, std::string> launch_env(int domain) {
-  return helix::test::launch_env(domain, HELIX_SERVICE_PATH);
+  return helix::test::launch_env(domain, kServicePath);
 }
 
 // A run folder holding the kinematic library the system file's server serves.

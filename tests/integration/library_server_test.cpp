@@ -9,17 +9,16 @@
 #include <iterator>
 #include <string>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
-namespace {
+using namespace helix::test::executables;
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kServer = HELIX_LIBRARY_SERVER_PATH;
-const std::string kSource = HELIX_SOURCE_DIR;
+namespace {
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -55,9 +54,9 @@ class LibraryServer : public ::testing::Test {
 };
 
 TEST_F(LibraryServer, ServesGrowsAndRefuses) {
-  Process server(
-      {kServer, "--library", library_, "--vehicle", kSource + "/libcore/vehicle/data/lynx.yaml"},
-      isolated_dds_env(kDomain));
+  Process server({kLibraryServer, "--library", library_, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml"},
+                 isolated_dds_env(kDomain));
   ASSERT_TRUE(server.wait_for_output("serving 'test-trims' revision 1", 30s)) << server.output();
 
   // A process started later receives the library identical to the file.
@@ -101,7 +100,7 @@ TEST_F(LibraryServer, ServesGrowsAndRefuses) {
 }
 
 TEST(LibraryServerBadInput, MissingLibraryWithoutDefinitionIsNamed) {
-  Process server({kServer, "--library", "/nonexistent/x.helixlib", "--vehicle",
+  Process server({kLibraryServer, "--library", "/nonexistent/x.helixlib", "--vehicle",
                   kSource + "/libcore/vehicle/data/lynx.yaml"},
                  isolated_dds_env(121));
   EXPECT_EQ(server.wait(30s), 1) << server.output();
@@ -112,7 +111,7 @@ TEST(LibraryServerBadInput, MissingLibraryWithoutDefinitionIsNamed) {
 TEST(LibraryServerBadInput, CorruptLibraryFileIsNamed) {
   const auto path = std::filesystem::temp_directory_path() / "helix-corrupt.helixlib";
   std::ofstream(path) << "HELIXLIB but not really";
-  Process server({kServer, "--library", path.string(), "--vehicle",
+  Process server({kLibraryServer, "--library", path.string(), "--vehicle",
                   kSource + "/libcore/vehicle/data/lynx.yaml"},
                  isolated_dds_env(122));
   EXPECT_EQ(server.wait(30s), 1) << server.output();

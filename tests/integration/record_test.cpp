@@ -17,17 +17,17 @@
 #include <thread>
 #include <vector>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
+using namespace helix::test::executables;
+
 namespace {
 
-const std::string kCli = HELIX_CLI_PATH;
-const std::string kSim = HELIX_SIM_PATH;
-const std::string kDriver = HELIX_SIM_DRIVER_PATH;
 constexpr int kDomain = 186;
 
 struct Csv {
@@ -92,7 +92,7 @@ class Record : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   std::string run_cli(const std::vector<std::string>& args, int expected_status = 0) {
-    std::vector<std::string> argv{kCli};
+    std::vector<std::string> argv{kHelix};
     argv.insert(argv.end(), args.begin(), args.end());
     Process p(argv, isolated_dds_env(kDomain));
     EXPECT_EQ(p.wait(60s), expected_status) << p.output();
@@ -105,7 +105,7 @@ class Record : public ::testing::Test {
 
 TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   const std::string file = path("run.helixrec");
-  Process recorder({kCli, "record", "--out", file}, isolated_dds_env(kDomain));
+  Process recorder({kHelix, "record", "--out", file}, isolated_dds_env(kDomain));
   ASSERT_TRUE(recorder.wait_for_output("recording 16 topics to", 30s)) << recorder.output();
   const int steps = 200;  // 4 s at 50 Hz, default configuration (turbulence, sensors)
   Process sim({kSim, "--mode", "lockstep", "--duration", std::to_string(steps * 0.02), "--run-id",
@@ -116,8 +116,9 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
       << recorder.output();
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/sim_clock: 1", 30s)) << recorder.output();
-  Process driver({kDriver, "drive", "--steps", std::to_string(steps), "--out", path("truth.csv")},
-                 isolated_dds_env(kDomain));
+  Process driver(
+      {kSimDriver, "drive", "--steps", std::to_string(steps), "--out", path("truth.csv")},
+      isolated_dds_env(kDomain));
   ASSERT_EQ(driver.wait(60s), 0) << driver.output();
   ASSERT_EQ(sim.wait(20s), 0) << sim.output();
   std::this_thread::sleep_for(500ms);
@@ -187,14 +188,14 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
 
 TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
   const std::string file = path("two.helixrec");
-  Process recorder({kCli, "record", "--out", file, "--topics", "vehicle_state,helix/sim_clock"},
+  Process recorder({kHelix, "record", "--out", file, "--topics", "vehicle_state,helix/sim_clock"},
                    isolated_dds_env(kDomain + 1));
   ASSERT_TRUE(recorder.wait_for_output("recording 2 topics to", 30s)) << recorder.output();
   Process sim({kSim, "--mode", "lockstep", "--duration", "1", "--config", ideal_},
               isolated_dds_env(kDomain + 1));
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
       << recorder.output();
-  Process driver({kDriver, "drive", "--steps", "50"}, isolated_dds_env(kDomain + 1));
+  Process driver({kSimDriver, "drive", "--steps", "50"}, isolated_dds_env(kDomain + 1));
   ASSERT_EQ(driver.wait(60s), 0) << driver.output();
   ASSERT_EQ(sim.wait(30s), 0) << sim.output();
   std::this_thread::sleep_for(300ms);
@@ -213,7 +214,7 @@ TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
 
 TEST_F(Record, AKilledRecorderLeavesAReadableFile) {
   const std::string file = path("killed.helixrec");
-  Process recorder({kCli, "record", "--out", file}, isolated_dds_env(kDomain + 2));
+  Process recorder({kHelix, "record", "--out", file}, isolated_dds_env(kDomain + 2));
   ASSERT_TRUE(recorder.wait_for_output("recording", 30s)) << recorder.output();
   Process sim({kSim, "--config", ideal_, "--duration", "3"}, isolated_dds_env(kDomain + 2));
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))

@@ -28,9 +28,7 @@ namespace hd = helix::dds;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-struct Options {
-  hd::DdsCliOptions dds;
-  std::string vehicle_id = "lynx-1";
+struct Options : hd::VehicleServiceOptions {
   std::string out;
   double timeout = 10.0;
   std::uint64_t steps = 500;  // drive: answers steps 0..steps-1; listen: samples to receive
@@ -305,12 +303,11 @@ int hold(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"sim-driver: drives helix-sim in lock-step, or listens to VehicleState"};
   Options o;
-  hd::add_dds_options(app, o.dds);
+  hd::add_vehicle_service_options(app, o, "Vehicle whose topics are driven");
   std::string mode;
   app.add_option("mode", mode, "drive | listen | hold")
       ->required()
       ->check(CLI::IsMember({"drive", "listen", "hold"}));
-  app.add_option("--vehicle-id", o.vehicle_id);
   app.add_option("--out", o.out, "Write the received truth here (flight-log CSV)");
   app.add_option("--timeout", o.timeout, "drive: s without progress; listen: s in total");
   app.add_option("--steps", o.steps, "drive: steps to answer; listen: samples to receive");

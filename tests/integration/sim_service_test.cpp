@@ -14,17 +14,16 @@
 #include <thread>
 #include <vector>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
-namespace {
+using namespace helix::test::executables;
 
-const std::string kSim = HELIX_SIM_PATH;
-const std::string kReplay = HELIX_REPLAY_PATH;
-const std::string kDriver = HELIX_SIM_DRIVER_PATH;
+namespace {
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -69,7 +68,7 @@ class SimService : public ::testing::Test {
         kSim, "--mode", "lockstep", "--duration", std::to_string(steps * 0.02), "--run-id", "test"};
     sargv.insert(sargv.end(), sim_args.begin(), sim_args.end());
     Process sim(sargv, isolated_dds_env(domain));
-    std::vector<std::string> dargv{kDriver, "drive", "--steps", std::to_string(steps)};
+    std::vector<std::string> dargv{kSimDriver, "drive", "--steps", std::to_string(steps)};
     dargv.insert(dargv.end(), driver_args.begin(), driver_args.end());
     Process driver(dargv, isolated_dds_env(domain));
     *driver_status = driver.wait(60s);
@@ -130,7 +129,7 @@ TEST_F(SimService, LockStepIsDeterministicAndItsLogReplays) {
   EXPECT_EQ(read_csv(path("truth1.csv")).size(), 101u);
 
   Process listener(
-      {kDriver, "listen", "--steps", "101", "--timeout", "30", "--out", path("replayed.csv")},
+      {kSimDriver, "listen", "--steps", "101", "--timeout", "30", "--out", path("replayed.csv")},
       isolated_dds_env(132));
   ASSERT_TRUE(listener.wait_for_output("listening", 20s)) << listener.output();
   Process replay({kReplay, "--log", log, "--rate-factor", "5", "--wait-for-reader", "20"},
@@ -223,7 +222,7 @@ TEST_F(SimService, LockStepIgnoresOtherVehiclesAndSchemaVersions) {
         std::vector<std::string>{"--schema-version", "999"}}) {
     Process sim({kSim, "--mode", "lockstep", "--lockstep-timeout", "1", "--config", ideal_},
                 isolated_dds_env(135));
-    std::vector<std::string> dargv{kDriver, "drive", "--steps", "10", "--timeout", "3"};
+    std::vector<std::string> dargv{kSimDriver, "drive", "--steps", "10", "--timeout", "3"};
     dargv.insert(dargv.end(), args.begin(), args.end());
     Process driver(dargv, isolated_dds_env(135));
     EXPECT_EQ(sim.wait(30s), 1) << sim.output();
@@ -254,7 +253,7 @@ TEST_F(SimService, RealTimeKeepsTheWallClock) {
 // Real time: one command, then silence: the sim holds it (zero-order hold); the actuators
 // (default lag 0.05 s, rate limit 0.5 rad/s, one step delay) settle on it.
 TEST_F(SimService, RealTimeHoldsTheLastCommand) {
-  Process driver({kDriver, "hold", "--timeout", "30"}, isolated_dds_env(139));
+  Process driver({kSimDriver, "hold", "--timeout", "30"}, isolated_dds_env(139));
   ASSERT_TRUE(driver.wait_for_output("driver ready", 20s)) << driver.output();
   Process sim({kSim, "--config", ideal_, "--duration", "2"}, isolated_dds_env(139));
   EXPECT_EQ(sim.wait(30s), 0) << sim.output();

@@ -7,19 +7,17 @@
 #include <sstream>
 #include <string>
 
+#include "executables.hpp"
 #include "process.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
 
+using namespace helix::test::executables;
+
 namespace {
 
-const std::string kHelix = HELIX_CLI_PATH;
-const std::string kServer = HELIX_LIBRARY_SERVER_PATH;
-const std::string kSmoother = HELIX_SMOOTHER_PATH;
-const std::string kClient = HELIX_PATH_CLIENT_PATH;
-const std::string kSource = HELIX_SOURCE_DIR;
 constexpr int kDomain = 125;
 
 // The reference mission of section IV-C (deploy/missions/reference.yaml): accelerate 20 -> 30
@@ -65,13 +63,13 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
     ASSERT_EQ(make.wait(60s), 0) << make.output();
   }
   Process smoother({kSmoother}, isolated_dds_env(kDomain));
-  Process server(
-      {kServer, "--library", library, "--vehicle", kSource + "/libcore/vehicle/data/lynx.yaml"},
-      isolated_dds_env(kDomain));
+  Process server({kLibraryServer, "--library", library, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml"},
+                 isolated_dds_env(kDomain));
   ASSERT_TRUE(smoother.wait_for_output("using library", 30s))
       << smoother.output() << server.output();
 
-  Process good({kClient, "--request-id", "7", "--waypoints", kReference, "--speeds",
+  Process good({kPathClient, "--request-id", "7", "--waypoints", kReference, "--speeds",
                 kReferenceSpeeds, "--initial-speed", "20", "--final-speed", "20"},
                isolated_dds_env(kDomain));
   EXPECT_EQ(good.wait(30s), 0) << good.output();
@@ -88,7 +86,7 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
   Process from_file({kHelix, "plan", "--library", library, "--mission", hover_mission, "--json"},
                     isolated_dds_env(kDomain));
   ASSERT_EQ(from_file.wait(60s), 0) << from_file.output();
-  Process from_request({kClient, "--request-id", "10", "--mission", hover_mission},
+  Process from_request({kPathClient, "--request-id", "10", "--mission", hover_mission},
                        isolated_dds_env(kDomain));
   EXPECT_EQ(from_request.wait(30s), 0) << from_request.output();
   ASSERT_NE(from_request.output().find("status ACCEPTED"), std::string::npos)
@@ -104,14 +102,14 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
       << from_request.output();
 
   Process unknown_speed(
-      {kClient, "--request-id", "8", "--waypoints", "0,0,0;500,0,0", "--speeds", "27"},
+      {kPathClient, "--request-id", "8", "--waypoints", "0,0,0;500,0,0", "--speeds", "27"},
       isolated_dds_env(kDomain));
   EXPECT_EQ(unknown_speed.wait(30s), 0) << unknown_speed.output();
   EXPECT_NE(unknown_speed.output().find("status REJECTED"), std::string::npos)
       << unknown_speed.output();
   EXPECT_NE(unknown_speed.output().find("27"), std::string::npos) << unknown_speed.output();
 
-  Process one_point({kClient, "--request-id", "9", "--waypoints", "0,0,0", "--speeds", ""},
+  Process one_point({kPathClient, "--request-id", "9", "--waypoints", "0,0,0", "--speeds", ""},
                     isolated_dds_env(kDomain));
   EXPECT_EQ(one_point.wait(30s), 0) << one_point.output();
   EXPECT_NE(one_point.output().find("status REJECTED"), std::string::npos) << one_point.output();
@@ -126,8 +124,9 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
 TEST(SmootherService, RejectsRequestsBeforeAnyLibrary) {
   Process smoother({kSmoother}, isolated_dds_env(126));
   ASSERT_TRUE(smoother.wait_for_output("waiting for a motion library", 30s)) << smoother.output();
-  Process client({kClient, "--request-id", "1", "--waypoints", "0,0,0;500,0,0", "--speeds", "20"},
-                 isolated_dds_env(126));
+  Process client(
+      {kPathClient, "--request-id", "1", "--waypoints", "0,0,0;500,0,0", "--speeds", "20"},
+      isolated_dds_env(126));
   EXPECT_EQ(client.wait(30s), 0) << client.output();
   EXPECT_NE(client.output().find("status REJECTED reason no motion library received yet"),
             std::string::npos)

@@ -1,18 +1,22 @@
-# GoogleTest unit tests, one folder per libcore module and one for services/convert (ctest
-# label: unit).
+# GoogleTest unit tests (ctest label: unit).
 set_property(DIRECTORY PROPERTY LABELS unit)
-add_subdirectory(config)
-add_subdirectory(kinematics)
-add_subdirectory(vehicle)
-add_subdirectory(library)
-add_subdirectory(smoother)
-add_subdirectory(primitives)
-add_subdirectory(sim)
-add_subdirectory(builder)
-add_subdirectory(estimator)
-add_subdirectory(estimate_convert)
-add_subdirectory(control)
-add_subdirectory(flight)
-add_subdirectory(convert)
-add_subdirectory(launch)
-add_subdirectory(record)
+# A folder per libcore module (evaluation is tested through the estimator and flight tests) and
+# the service-side code that has unit tests: the IDL conversions and the recorder.
+set(helix_unit_folders ${HELIX_LIBCORE_MODULES} convert estimate_convert record)
+list(REMOVE_ITEM helix_unit_folders evaluation)
+foreach(folder IN LISTS helix_unit_folders)
+  add_subdirectory(${folder})
+endforeach()
+
+# helix_unit_tests builds every unit test executable and nothing else (the sanitizer pass).
+add_custom_target(helix_unit_tests)
+get_property(helix_unit_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
+foreach(dir IN LISTS helix_unit_dirs)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      add_dependencies(helix_unit_tests ${target})
+    endif()
+  endforeach()
+endforeach()

@@ -8,6 +8,7 @@
 #include "control/gain_schedule.hpp"
 #include "primitives/trim_solver.hpp"
 #include "sim/simulator.hpp"
+#include "smoother/plan.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::control::test {
@@ -57,6 +58,35 @@ inline const library::MotionLibrary& trims() {
 inline const GainSchedule& gains() {
   static const GainSchedule g = design_gain_schedule(lynx(), trims());
   return g;
+}
+
+// A plan holding `t` for `seconds` from 100 m above the origin heading North, sampled at 0.1 s.
+struct StraightPlan {
+  std::vector<smoother::GoalSample> samples;
+  std::vector<smoother::PlannedPrimitive> primitives;
+};
+inline StraightPlan straight_plan(const library::Trim& t, double seconds) {
+  StraightPlan p;
+  smoother::PlannedPrimitive prim;
+  prim.kind = smoother::PrimitiveKind::kTrim;
+  prim.id = t.id;
+  prim.trim = &t;
+  prim.duration = seconds;
+  p.primitives.push_back(prim);
+  for (int i = 0; i <= static_cast<int>(seconds * 10.0); ++i) {
+    smoother::GoalSample g;
+    g.t = 0.1 * i;
+    g.v_ned = t.v_ned();
+    g.r_ned = smoother::Vec3d(0, 0, -100.0) + g.v_ned * g.t;
+    g.v_body = t.v_body;
+    g.omega_body = t.omega_body;
+    g.attitude = t.attitude;
+    g.controls = t.controls;
+    g.load_factor = t.load_factor;
+    g.primitive = 0;
+    p.samples.push_back(g);
+  }
+  return p;
 }
 
 // The sim without sensor noise, turbulence or wind (the servos and their delay kept).

@@ -13,52 +13,18 @@
 
 #include "allocation_counter.hpp"
 #include "control_fixtures.hpp"
+#include "flight/closed_loop.hpp"
 
 namespace helix::control {
 namespace {
 
 using smoother::Vec3d;
 
-VehicleEstimate estimate_of(const sim::Truth& t) {
-  VehicleEstimate e;
-  e.t = t.time;
-  e.r_ned = t.state.r_ned;
-  e.v_ned = t.velocity_ned;
-  e.omega_body = t.state.omega_body;
-  e.attitude = t.state.attitude;
-  e.valid = true;
-  return e;
-}
+using flight::truth_estimate;
+using test::straight_plan;
+using test::StraightPlan;
 
 const library::Trim& trim(const std::string& name) { return *test::trims().find_trim(name); }
-
-// A plan holding `t` for `seconds` from the origin heading North, sampled at 0.1 s.
-struct StraightPlan {
-  std::vector<smoother::GoalSample> samples;
-  std::vector<smoother::PlannedPrimitive> primitives;
-};
-StraightPlan straight_plan(const library::Trim& t, double seconds) {
-  StraightPlan p;
-  smoother::PlannedPrimitive prim;
-  prim.kind = smoother::PrimitiveKind::kTrim;
-  prim.id = t.id;
-  prim.duration = seconds;
-  p.primitives.push_back(prim);
-  for (int i = 0; i <= static_cast<int>(seconds * 10.0); ++i) {
-    smoother::GoalSample g;
-    g.t = 0.1 * i;
-    g.v_ned = t.v_ned();
-    g.r_ned = Vec3d(0, 0, -100.0) + g.v_ned * g.t;
-    g.v_body = t.v_body;
-    g.omega_body = t.omega_body;
-    g.attitude = t.attitude;
-    g.controls = t.controls;
-    g.load_factor = t.load_factor;
-    g.primitive = 0;
-    p.samples.push_back(g);
-  }
-  return p;
-}
 
 TEST(TrackingController, TrimHoldConvergesFromAPerturbedStateOnEveryTrim) {
   for (const library::Trim& t : test::trims().trims) {
@@ -69,12 +35,12 @@ TEST(TrackingController, TrimHoldConvergesFromAPerturbedStateOnEveryTrim) {
     x0.attitude.phi += 0.05;
     x0.attitude.theta -= 0.03;
     TrackingController c(test::lynx(), test::trims(), test::gains(), ControllerConfig{});
-    c.update(estimate_of(sim.reset(x0, t.controls).truth), 0.0);
+    c.update(truth_estimate(sim.reset(x0, t.controls).truth), 0.0);
     ASSERT_TRUE(c.request_trim_hold(t.id).ok()) << t.name;
     for (int k = 0; k < 3000; ++k) {  // 60 s
       const sim::StepOutput& out = sim.output();
       ASSERT_TRUE(out.ok()) << t.name << ": " << out.reason;
-      const ControlOutput& u = c.update(estimate_of(out.truth), out.time);
+      const ControlOutput& u = c.update(truth_estimate(out.truth), out.time);
       ASSERT_EQ(u.mode, ControlMode::kTrimHold) << t.name;
       sim.step(u.controls);
     }
@@ -104,12 +70,12 @@ TEST(TrackingController, DriftCompensatorBringsTheVehicleOntoAStraightPlan) {
   x0.r_ned += Vec3d(0.0, 8.0, 4.0);  // 8 m right of the line, 4 m below it
   TrackingController c(test::lynx(), test::trims(), test::gains(), ControllerConfig{});
   ASSERT_TRUE(c.set_plan(plan.samples, plan.primitives).ok());
-  c.update(estimate_of(sim.reset(x0, t.controls).truth), 0.0);
+  c.update(truth_estimate(sim.reset(x0, t.controls).truth), 0.0);
   ASSERT_TRUE(c.request_tracking().ok());
   double first = 0.0;
   for (int k = 0; k < 5000; ++k) {  // 100 s
     const sim::StepOutput& out = sim.output();
-    const ControlOutput& u = c.update(estimate_of(out.truth), out.time);
+    const ControlOutput& u = c.update(truth_estimate(out.truth), out.time);
     ASSERT_EQ(u.mode, ControlMode::kTracking) << u.status.reason.data();
     if (k == 0) first = u.r_ned_error.norm();
     sim.step(u.controls);
@@ -125,11 +91,11 @@ TEST(TrackingController, UpdateAllocatesNothing) {
   sim::Simulator sim(test::lynx(), test::quiet_sim());
   TrackingController c(test::lynx(), test::trims(), test::gains(), ControllerConfig{});
   ASSERT_TRUE(c.set_plan(plan.samples, plan.primitives).ok());
-  c.update(estimate_of(sim.reset(t.state(100.0), t.controls).truth), 0.0);
+  c.update(truth_estimate(sim.reset(t.state(100.0), t.controls).truth), 0.0);
   ASSERT_TRUE(c.request_tracking().ok());
   std::vector<VehicleEstimate> estimates;
   for (int k = 0; k < 500; ++k) {
-    estimates.push_back(estimate_of(sim.output().truth));
+    estimates.push_back(truth_estimate(sim.output().truth));
     sim.step(c.update(estimates.back(), sim.output().time).controls);
   }
   const long before = helix::test::allocation_count();
@@ -140,7 +106,7 @@ TEST(TrackingController, UpdateAllocatesNothing) {
 TEST(TrackingController, CommandsRespectRateAndPositionLimits) {
   const library::Trim& t = trim("level_20");
   TrackingController c(test::lynx(), test::trims(), test::gains(), ControllerConfig{});
-  VehicleEstimate e = estimate_of(sim::Truth{});
+  VehicleEstimate e = truth_estimate(sim::Truth{});
   e.attitude = t.attitude;
   e.v_ned = t.v_ned();
   c.update(e, 0.0);

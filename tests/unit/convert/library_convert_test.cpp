@@ -21,8 +21,6 @@
 namespace helix::convert::test {
 namespace {
 
-using test::expect_same;  // the field helpers of distinct.hpp, beside the overloads below
-
 vehicle::FlightCondition condition(Distinct& d) {
   vehicle::FlightCondition c;
   c.speed = d.positive();
@@ -103,61 +101,6 @@ library::MotionLibrary distinct_library() {
   return lib;
 }
 
-void expect_same(const library::SolverReport& a, const library::SolverReport& b) {
-  EXPECT_EQ(a.converged, b.converged);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.outer_iterations, b.outer_iterations);
-  EXPECT_EQ(a.grid_elements, b.grid_elements);
-  EXPECT_EQ(a.residual, b.residual);
-  EXPECT_EQ(a.constraint_violation, b.constraint_violation);
-  EXPECT_EQ(a.optimality, b.optimality);
-  EXPECT_EQ(a.solve_time, b.solve_time);
-}
-
-void expect_same(const library::Trim& a, const library::Trim& b) {
-  EXPECT_EQ(a.id, b.id);
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.condition.speed, b.condition.speed);
-  EXPECT_EQ(a.condition.climb_rate, b.condition.climb_rate);
-  EXPECT_EQ(a.condition.turn_rate, b.condition.turn_rate);
-  EXPECT_EQ(a.condition.altitude, b.condition.altitude);
-  EXPECT_EQ(a.condition.sideslip, b.condition.sideslip);
-  expect_same(a.v_body, b.v_body, "trim.v_body");
-  expect_same(a.omega_body, b.omega_body, "trim.omega_body");
-  expect_same(a.attitude, b.attitude, "trim.attitude");
-  expect_same(a.controls, b.controls, "trim.controls");
-  EXPECT_EQ(a.power_required, b.power_required);
-  EXPECT_EQ(a.load_factor, b.load_factor);
-  expect_same(a.report, b.report);
-}
-
-void expect_same(const library::Maneuver& a, const library::Maneuver& b) {
-  EXPECT_EQ(a.id, b.id);
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.from_trim, b.from_trim);
-  EXPECT_EQ(a.to_trim, b.to_trim);
-  EXPECT_EQ(a.duration, b.duration);
-  expect_same(a.delta_r_local, b.delta_r_local, "maneuver.delta_r_local");
-  EXPECT_EQ(a.delta_rotation, b.delta_rotation);
-  EXPECT_EQ(a.delta_chi, b.delta_chi);
-  EXPECT_EQ(a.max_load_factor, b.max_load_factor);
-  EXPECT_EQ(a.n_max, b.n_max);
-  expect_same(a.report, b.report);
-  EXPECT_EQ(a.verification, b.verification);
-  ASSERT_EQ(a.samples.size(), b.samples.size());
-  for (std::size_t k = 0; k < a.samples.size(); ++k) {
-    const library::ManeuverSample& s = a.samples[k];
-    const library::ManeuverSample& q = b.samples[k];
-    EXPECT_EQ(s.t, q.t) << "sample " << k;
-    expect_same(s.r_local, q.r_local, "sample.r_local");
-    expect_same(s.v_body, q.v_body, "sample.v_body");
-    expect_same(s.omega_body, q.omega_body, "sample.omega_body");
-    expect_same(s.attitude, q.attitude, "sample.attitude");
-    expect_same(s.controls, q.controls, "sample.controls");
-    EXPECT_EQ(s.load_factor, q.load_factor) << "sample " << k;
-  }
-}
-
 TEST(LibraryConvert, LibcoreToIdlToLibcoreGivesEveryFieldBack) {
   const library::MotionLibrary lib = distinct_library();
   const library::MotionLibrary back = from_idl(to_idl(lib));
@@ -165,10 +108,12 @@ TEST(LibraryConvert, LibcoreToIdlToLibcoreGivesEveryFieldBack) {
   EXPECT_EQ(back.vehicle_name, lib.vehicle_name);
   EXPECT_EQ(back.revision, lib.revision);
   ASSERT_EQ(back.trims.size(), lib.trims.size());
-  for (std::size_t i = 0; i < lib.trims.size(); ++i) expect_same(back.trims[i], lib.trims[i]);
+  for (std::size_t i = 0; i < lib.trims.size(); ++i) {
+    EXPECT_TRUE(back.trims[i] == lib.trims[i]) << lib.trims[i].name;  // the defaulted ==
+  }
   ASSERT_EQ(back.maneuvers.size(), lib.maneuvers.size());
   for (std::size_t i = 0; i < lib.maneuvers.size(); ++i) {
-    expect_same(back.maneuvers[i], lib.maneuvers[i]);
+    EXPECT_TRUE(back.maneuvers[i] == lib.maneuvers[i]) << lib.maneuvers[i].name;
   }
   EXPECT_TRUE(back == lib);
 }
@@ -188,14 +133,9 @@ TEST(LibraryConvert, IdlToLibcoreToIdlKeepsTheSampleAndDerivesTheRest) {
 TEST(LibraryConvert, FlightConditionAndSolverReportRoundTrip) {
   Distinct d;
   const vehicle::FlightCondition c = condition(d);
-  const vehicle::FlightCondition c2 = from_idl(to_idl(c));
-  EXPECT_EQ(c2.speed, c.speed);
-  EXPECT_EQ(c2.climb_rate, c.climb_rate);
-  EXPECT_EQ(c2.turn_rate, c.turn_rate);
-  EXPECT_EQ(c2.altitude, c.altitude);
-  EXPECT_EQ(c2.sideslip, c.sideslip);
+  EXPECT_TRUE(from_idl(to_idl(c)) == c);  // the defaulted ==: every field, bit for bit
   const library::SolverReport r = report(d, true);
-  expect_same(from_idl(to_idl(r)), r);
+  EXPECT_TRUE(from_idl(to_idl(r)) == r);
 }
 
 std::string refusal(const helix::MotionLibrary& sample) {

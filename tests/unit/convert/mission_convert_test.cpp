@@ -57,11 +57,7 @@ void expect_same(const sm::MissionFile& a, const sm::MissionFile& b) {
   EXPECT_EQ(a.hover_start, b.hover_start);
   EXPECT_EQ(a.hover_end, b.hover_end);
   EXPECT_EQ(a.hover_time, b.hover_time);
-  EXPECT_EQ(a.options.strategy, b.options.strategy);
-  EXPECT_EQ(a.options.mode, b.options.mode);
-  EXPECT_EQ(a.options.cosine_support, b.options.cosine_support);
-  EXPECT_EQ(a.options.sample_period, b.options.sample_period);
-  EXPECT_EQ(a.options.sample, b.options.sample);
+  EXPECT_TRUE(a.options == b.options);
 }
 
 sm::MissionFile through_request(const sm::MissionFile& m) {

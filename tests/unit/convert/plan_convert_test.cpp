@@ -225,17 +225,7 @@ TEST(PlanConvert, TheTrackedPlanComesBackBitForBit) {
   ASSERT_EQ(t.samples.size(), samples.size());
   ASSERT_EQ(t.primitives.size(), primitives.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const sm::GoalSample& a = samples[i];
-    const sm::GoalSample& b = t.samples[i];
-    EXPECT_EQ(b.t, a.t);
-    expect_same(b.r_ned, a.r_ned, "r_ned");
-    expect_same(b.v_ned, a.v_ned, "v_ned");
-    expect_same(b.v_body, a.v_body, "v_body");
-    expect_same(b.omega_body, a.omega_body, "omega_body");
-    expect_same(b.attitude, a.attitude, "attitude");
-    expect_same(b.controls, a.controls, "controls");
-    EXPECT_EQ(b.load_factor, a.load_factor);
-    EXPECT_EQ(b.primitive, a.primitive);
+    EXPECT_TRUE(t.samples[i] == samples[i]) << "sample " << i;  // the defaulted ==: every field
   }
   for (std::size_t k = 0; k < primitives.size(); ++k) {
     const sm::PlannedPrimitive& a = primitives[k];

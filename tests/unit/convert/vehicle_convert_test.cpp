@@ -78,11 +78,7 @@ TEST(VehicleConvert, ImuSampleRoundTrip) {
   EXPECT_EQ(idl.sequence_number(), 77u);
   EXPECT_EQ(idl.sim_step(), imu.step);
   const sim::ImuSample back = from_idl(idl);
-  EXPECT_EQ(back.step, imu.step);
-  EXPECT_EQ(back.time, imu.time);
-  EXPECT_TRUE(back.valid);
-  expect_same(back.specific_force_body, imu.specific_force_body, "specific_force_body");
-  expect_same(back.angular_rate_body, imu.angular_rate_body, "angular_rate_body");
+  EXPECT_TRUE(back == imu);  // the defaulted ==: every field, bit for bit
   EXPECT_TRUE(to_idl(back, "lynx-1", 77) == idl);
 }
 
@@ -108,11 +104,7 @@ TEST(VehicleConvert, GnssSamplePlacesTheFixOnWgs84AroundTheOrigin) {
   EXPECT_NEAR(idl.geodetic().longitude(), origin.longitude() + gnss.position_ned.y() / n, 1e-15);
   EXPECT_EQ(idl.geodetic().altitude(), 250.0 - gnss.position_ned.z());
   const sim::GnssSample back = from_idl(idl);
-  EXPECT_EQ(back.step, gnss.step);
-  EXPECT_EQ(back.time, gnss.time);
-  EXPECT_TRUE(back.valid);
-  expect_same(back.position_ned, gnss.position_ned, "position_ned");
-  expect_same(back.velocity_ned, gnss.velocity_ned, "velocity_ned");
+  EXPECT_TRUE(back == gnss);  // the defaulted ==: every field, bit for bit
   EXPECT_TRUE(to_idl(back, "lynx-1", 3, config, origin) == idl);
   helix::GnssSample no_fix = idl;
   no_fix.fix_type(helix::GNSS_FIX_TYPE_NONE);

@@ -21,22 +21,7 @@ TEST(EstimatorConfig, ShippedFileIsTheDefaults) {
   const EstimatorConfig shipped =
       load_estimator_config(std::string(HELIX_ESTIMATOR_DEPLOY_DIR) + "/default.yaml");
   const EstimatorConfig d;
-  EXPECT_EQ(shipped.vehicle_id, d.vehicle_id);
-  EXPECT_EQ(shipped.delay_max, d.delay_max);
-  EXPECT_EQ(shipped.imu.specific_force_sd, d.imu.specific_force_sd);
-  EXPECT_EQ(shipped.imu.gyro_bias_sd, d.imu.gyro_bias_sd);
-  EXPECT_EQ(shipped.imu.sample_change_factor, d.imu.sample_change_factor);
-  EXPECT_EQ(shipped.imu.max_gap, d.imu.max_gap);
-  EXPECT_EQ(shipped.gnss.position_walk, d.gnss.position_walk);
-  EXPECT_EQ(shipped.gnss.position_gate, d.gnss.position_gate);
-  EXPECT_EQ(shipped.gnss.reset_after, d.gnss.reset_after);
-  EXPECT_EQ(shipped.heading.gate, d.heading.gate);
-  EXPECT_EQ(shipped.heading.bias_sd, d.heading.bias_sd);
-  EXPECT_EQ(shipped.air_data.min_airspeed, d.air_data.min_airspeed);
-  EXPECT_EQ(shipped.wind.sd, d.wind.sd);
-  EXPECT_EQ(shipped.wind.correlation_time, d.wind.correlation_time);
-  EXPECT_EQ(shipped.init.tilt_sd, d.init.tilt_sd);
-  EXPECT_EQ(shipped.status.fail_attitude_sd, d.status.fail_attitude_sd);
+  EXPECT_TRUE(shipped == d);  // the defaulted ==: every field of every model
 }
 
 TEST(EstimatorConfig, BadValuesAreRefusedNamingTheField) {

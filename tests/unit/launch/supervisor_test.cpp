@@ -55,6 +55,13 @@ void bring_up(hl::Supervisor& s) {
   s.process_healthy(kSmoother);
 }
 
+// The run stops at time t with the exit code and the reason given.
+void expect_stop(hl::Supervisor& s, double t, int exit_code, const std::string& reason) {
+  EXPECT_EQ(s.next(t).kind, Kind::kStop);
+  EXPECT_EQ(s.exit_code(), exit_code);
+  EXPECT_EQ(s.reason(), reason);
+}
+
 }  // namespace
 
 TEST(Supervisor, StartsInDependencyOrderThenRunsTheJobsInSequence) {
@@ -98,9 +105,7 @@ TEST(Supervisor, AFailedJobEndsTheRunWithItsStatus) {
   bring_up(s);
   s.job_started(s.next(2.0).index, 200, 2.0);
   s.job_exited(0, {3, 0}, 2.5);
-  EXPECT_EQ(s.next(2.5).kind, Kind::kStop);  // fly never starts
-  EXPECT_EQ(s.exit_code(), 3);
-  EXPECT_EQ(s.reason(), "job 'plan' exited with status 3 after 0.5 s");
+  expect_stop(s, 2.5, 3, "job 'plan' exited with status 3 after 0.5 s");  // fly never starts
   EXPECT_EQ(s.failed_unit(), "plan");
   EXPECT_EQ(s.job_state(1), hl::UnitState::kWaiting);
 }
@@ -111,9 +116,7 @@ TEST(Supervisor, AJobKilledByASignalGivesTheShellStatus) {
   bring_up(s);
   s.job_started(s.next(2.0).index, 200, 2.0);
   s.job_exited(0, {0, SIGSEGV}, 3.0);
-  EXPECT_EQ(s.next(3.0).kind, Kind::kStop);
-  EXPECT_EQ(s.exit_code(), 128 + SIGSEGV);
-  EXPECT_EQ(s.reason(), "job 'plan' killed by signal 11 (SIGSEGV) after 1 s");
+  expect_stop(s, 3.0, 128 + SIGSEGV, "job 'plan' killed by signal 11 (SIGSEGV) after 1 s");
 }
 
 TEST(Supervisor, AProcessDyingEndsTheRunNamingIt) {
@@ -167,9 +170,7 @@ TEST(Supervisor, AJobTimesOut) {
   bring_up(s);
   s.job_started(s.next(2.0).index, 200, 2.0);
   EXPECT_EQ(s.next(22.0).kind, Kind::kNone);
-  EXPECT_EQ(s.next(22.5).kind, Kind::kStop);
-  EXPECT_EQ(s.exit_code(), 1);
-  EXPECT_EQ(s.reason(), "job 'plan' did not finish within 20 s");
+  expect_stop(s, 22.5, 1, "job 'plan' did not finish within 20 s");
 }
 
 TEST(Supervisor, TheWholeLaunchHasATimeLimit) {
@@ -193,9 +194,7 @@ TEST(Supervisor, ASignalStopsEverything) {
   hl::Supervisor s(system);
   s.process_started(s.next(0.0).index, 100, 0.0);
   s.stop_requested(SIGINT);
-  EXPECT_EQ(s.next(0.1).kind, Kind::kStop);  // the monitor is never started
-  EXPECT_EQ(s.exit_code(), 130);
-  EXPECT_EQ(s.reason(), "stopped by SIGINT");
+  expect_stop(s, 0.1, 130, "stopped by SIGINT");  // the monitor is never started
   EXPECT_TRUE(s.stopping());
 }
 

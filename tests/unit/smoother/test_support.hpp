@@ -9,6 +9,7 @@
 #include "kinematics/angle.hpp"
 #include "kinematics/rotation.hpp"
 #include "smoother/kinematic_library.hpp"
+#include "smoother/mission_file.hpp"
 #include "smoother/plan.hpp"
 
 namespace helix::smoother::test {
@@ -51,25 +52,8 @@ inline double distance_to_line(const Vec3d& p, const Vec3d& a, const Vec3d& t) {
   return std::abs(d.x() * t.y() - d.y() * t.x());
 }
 
-struct RandomMission {
-  std::vector<Vec3d> waypoints;
-  std::vector<double> speeds;
-  double initial_speed = 0.0;
-  double final_speed = 0.0;
-  bool hover_start = false;
-  bool hover_end = false;
-  Mission mission() const {
-    Mission m;
-    m.waypoints_ned = waypoints;
-    m.speeds = speeds;
-    m.initial_speed = initial_speed;
-    m.final_speed = final_speed;
-    m.hover_start = hover_start;
-    m.hover_end = hover_end;
-    m.hover_time = hover_start || hover_end ? 3.0 : 0.0;
-    return m;
-  }
-};
+// A mission with its way-points and speeds owned (as read from a mission file).
+using RandomMission = MissionFile;
 
 // Turns of 5-175 degrees both ways, climbs and descents of 10-80 m, close (150-400 m) and far
 // (400-3000 m) way-points, speed changes among the library's 20, 30, 40 m/s, hover ends.
@@ -80,7 +64,7 @@ inline RandomMission random_mission(std::mt19937_64& rng) {
   const double speeds[] = {20.0, 30.0, 40.0};
   double chi = unit(rng) * kinematics::kTwoPi - kinematics::kPi;
   Vec3d w(unit(rng) * 1000.0, unit(rng) * 1000.0, -100.0 * unit(rng));
-  m.waypoints.push_back(w);
+  m.waypoints_ned.push_back(w);
   for (int r = 0; r + 1 < n; ++r) {
     if (r > 0) {
       const double turn = deg(5.0 + 170.0 * unit(rng));
@@ -90,7 +74,7 @@ inline RandomMission random_mission(std::mt19937_64& rng) {
     double dz = 0.0;
     if (unit(rng) < 0.4) dz = (unit(rng) < 0.5 ? -1.0 : 1.0) * (10.0 + 70.0 * unit(rng));
     w += Vec3d(length * std::cos(chi), length * std::sin(chi), dz);
-    m.waypoints.push_back(w);
+    m.waypoints_ned.push_back(w);
     m.speeds.push_back(unit(rng) < 0.3 ? speeds[static_cast<int>(unit(rng) * 3) % 3]
                                        : (r == 0 ? 30.0 : m.speeds.back()));
   }
@@ -98,6 +82,7 @@ inline RandomMission random_mission(std::mt19937_64& rng) {
   m.final_speed = unit(rng) < 0.3 ? speeds[static_cast<int>(unit(rng) * 3) % 3] : m.speeds.back();
   m.hover_start = unit(rng) < 0.05;
   m.hover_end = unit(rng) < 0.05;
+  m.hover_time = m.hover_start || m.hover_end ? 3.0 : 0.0;
   return m;
 }
 
@@ -105,7 +90,8 @@ inline RandomMission random_mission(std::mt19937_64& rng) {
 // right turn, straight and level at 30 m/s, 90 degree right turn, descend 30 m, decelerate to 20.
 inline RandomMission reference_mission() {
   RandomMission m;
-  m.waypoints = {Vec3d(0, 0, 0), Vec3d(1500, 0, -30), Vec3d(1500, 1000, -30), Vec3d(0, 1000, 0)};
+  m.waypoints_ned = {Vec3d(0, 0, 0), Vec3d(1500, 0, -30), Vec3d(1500, 1000, -30),
+                     Vec3d(0, 1000, 0)};
   m.speeds = {30.0, 30.0, 30.0};
   m.initial_speed = 20.0;
   m.final_speed = 20.0;

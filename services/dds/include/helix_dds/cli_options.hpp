@@ -26,6 +26,28 @@ inline void add_dds_options(CLI::App& app, DdsCliOptions& options) {
                  "Participant profile name in the QoS file");
 }
 
+// The options of a service of one vehicle: the DDS options and the vehicle id its topics carry.
+struct VehicleServiceOptions {
+  DdsCliOptions dds;
+  std::string vehicle_id = "lynx-1";
+};
+
+// Registers the DDS options and --vehicle-id (`meaning`: what the id selects in this service),
+// refused unless 1 to 64 characters (the contract's bound on every key, idl/common.idl).
+inline void add_vehicle_service_options(CLI::App& app, VehicleServiceOptions& options,
+                                        const std::string& meaning) {
+  add_dds_options(app, options.dds);
+  const CLI::Validator bounded(
+      [](const std::string& id) {
+        return id.empty() || id.size() > 64 ? std::string("must be 1 to 64 characters")
+                                            : std::string();
+      },
+      "1..64 characters");
+  app.add_option("--vehicle-id", options.vehicle_id, meaning)
+      ->check(bounded)
+      ->capture_default_str();
+}
+
 // Resolves and validates the options (throws DdsError naming the bad value).
 inline ParticipantOptions participant_options(const DdsCliOptions& options,
                                               const std::string& participant_name) {

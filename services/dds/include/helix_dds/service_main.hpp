@@ -15,4 +15,15 @@ int service_main(int argc, char** argv, const char* name, const char* descriptio
                  const std::function<void(CLI::App&)>& declare,
                  const std::function<int()>& run) noexcept;
 
+// The same for a service whose command line fills one Options struct: declare(app, options)
+// adds the options, run(options) builds and runs the service.
+template <class Options>
+int service_main(int argc, char** argv, const char* name, const char* description,
+                 void (*declare)(CLI::App&, Options&), int (*run)(Options&)) noexcept {
+  Options options;
+  return service_main(
+      argc, argv, name, description, [&](CLI::App& app) { declare(app, options); },
+      [&] { return run(options); });
+}
+
 }  // namespace helix::dds
