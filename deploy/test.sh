@@ -16,6 +16,10 @@ suite() {
   ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600
 }
 
+# Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
+# under the sanitizers (371 s of the pass's 12 min of test CPU time, measured).
+SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)'
+
 sanitize() {
   local asan="$ROOT/build-asan"
   cmake -S "$ROOT" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -23,7 +27,8 @@ sanitize() {
     -DHELIX_CLANG_TIDY=OFF >/dev/null
   cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L unit
+    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L unit \
+    -E "$SANITIZE_EXCLUDE"
 }
 
 case "${1:-}" in

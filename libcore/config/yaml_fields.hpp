@@ -6,14 +6,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace helix::config {
 
@@ -45,13 +49,17 @@ class YamlFields {
   }
 
   // The document of `text`; Error("<origin>: <problem>: <yaml-cpp's message>") when it is not
-  // valid YAML.
+  // valid YAML, Error("<origin>: <path.key>: duplicate key") when a map anywhere in it holds a
+  // key twice (yaml-cpp keeps both and a look-up finds the first: the second would be ignored).
   YAML::Node parse(const std::string& text, const std::string& problem) const {
+    YAML::Node root;
     try {
-      return YAML::Load(text);
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       throw Error(origin_ + ": " + problem + ": " + e.what());
     }
+    reject_duplicate_keys(root, "");
+    return root;
   }
 
   // Fails at "<path>.<key>" for the first key of the map `node` that is not in `allowed`.
@@ -120,6 +128,24 @@ class YamlFields {
   }
 
  private:
+  void reject_duplicate_keys(const YAML::Node& node, const std::string& path) const {
+    if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        reject_duplicate_keys(node[i], at(path, i));
+      }
+    } else if (node.IsMap()) {
+      std::vector<std::string> seen;
+      for (const auto& entry : node) {
+        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "(complex key)";
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+          fail(join(path, key), "duplicate key");
+        }
+        seen.push_back(key);
+        reject_duplicate_keys(entry.second, join(path, key));
+      }
+    }
+  }
+
   static bool contains(Keys keys, std::string_view key) {
     for (const std::string_view k : keys) {
       if (k == key) {
@@ -132,9 +158,24 @@ class YamlFields {
   std::string origin_;
 };
 
-// The whole text of the file at `path`; Error("<path>: <problem>") when it cannot be opened.
+// The largest text file a loader reads (helix's YAML files are a few kB; a library definition
+// or a mission of thousands of entries stays far below).
+inline constexpr std::uintmax_t kMaxTextFileBytes = 16u << 20;
+
+// The whole text of the file at `path`; Error("<path>: <problem>") when it cannot be opened,
+// Error("<path>: not a regular file") for a pipe, a device (/dev/zero) or a folder, whose read
+// might never end, and Error("<path>: larger than 16 MiB") — both checked before reading.
 template <class Error>
 std::string read_text_file(const std::string& path, const std::string& problem) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw Error(path + ": not a regular file");
+  }
+  if (!ec && std::filesystem::is_regular_file(status) &&
+      std::filesystem::file_size(path, ec) > kMaxTextFileBytes && !ec) {
+    throw Error(path + ": larger than 16 MiB");
+  }
   std::ifstream in(path);
   if (!in) {
     throw Error(path + ": " + problem);

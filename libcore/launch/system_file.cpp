@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/yaml_fields.hpp"
 #include "launch/start_order.hpp"
 
 namespace helix::launch {
@@ -276,7 +277,8 @@ const char* to_string(HealthLevel level) {
 SystemFileResult parse_system(const std::string& yaml_text, const std::string& origin) {
   SystemFileResult result;
   try {
-    result.system = Parser(origin).system(YAML::Load(yaml_text));
+    result.system =
+        Parser(origin).system(config::YamlFields<Error>(origin).parse(yaml_text, "not valid YAML"));
   } catch (const Error& e) {
     result.reason = e.what();
   } catch (const YAML::Exception& e) {
@@ -286,15 +288,15 @@ SystemFileResult parse_system(const std::string& yaml_text, const std::string& o
 }
 
 SystemFileResult load_system_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  try {
+    text = config::read_text_file<Error>(path, "cannot be read");
+  } catch (const Error& e) {
     SystemFileResult result;
-    result.reason = path + ": cannot be read";
+    result.reason = e.what();
     return result;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_system(text.str(), path);
+  return parse_system(text, path);
 }
 
 Substituted substitute(const std::string& text, const std::map<std::string, std::string>& vars) {

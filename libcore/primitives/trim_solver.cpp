@@ -90,12 +90,17 @@ struct SquareTrimResidual {
   }
 };
 
-// (25): the 12 equalities, scaled as (24).
-struct EqualityResidual {
+// What the residuals of (25) evaluate the model with: the vehicle, its environment, the
+// altitude and the flight condition's target (24).
+struct TrimTerm {
   const vehicle::VehicleParams* params = nullptr;
   vehicle::Environment env;
   double altitude = 0.0;
   Target target;
+};
+
+// (25): the 12 equalities, scaled as (24).
+struct EqualityResidual : TrimTerm {
   template <class T>
   bool operator()(const T* z, T* r) const {
     dynamics_residuals<T>(*params, env, target, point_of(z, altitude), r, nullptr);
@@ -104,11 +109,7 @@ struct EqualityResidual {
 };
 
 // (25f) g <= 0: load factor, power, flapping (scaled to O(1) near the limit).
-struct EnvelopeResidual {
-  const vehicle::VehicleParams* params = nullptr;
-  vehicle::Environment env;
-  double altitude = 0.0;
-  Target target;
+struct EnvelopeResidual : TrimTerm {
   EnvelopeLimits limits;
   template <class T>
   bool operator()(const T* z, T* g) const {
@@ -350,11 +351,11 @@ TrimSolution solve_min_power_trim(const vehicle::VehicleParams& params, const Tr
                            nullptr, z.data());
   AugmentedLagrangian al(&problem);
   al.add_equality(new ceres::AutoDiffCostFunction<EqualityResidual, 12, kUnknowns>(
-                      new EqualityResidual{&params, options.environment, altitude, target}),
+                      new EqualityResidual{{&params, options.environment, altitude, target}}),
                   {z.data()});
   al.add_inequality(
       new ceres::AutoDiffCostFunction<EnvelopeResidual, 3, kUnknowns>(
-          new EnvelopeResidual{&params, options.environment, altitude, target, options.limits}),
+          new EnvelopeResidual{{&params, options.environment, altitude, target}, options.limits}),
       {z.data()});
   if (request.condition.speed < kHoverSpeed) {
     al.add_equality(new ceres::AutoDiffCostFunction<HeadingResidual, 1, kUnknowns>(

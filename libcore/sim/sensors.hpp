@@ -86,39 +86,35 @@ struct SensorErrors {
 
 // `time` is the sim time of the truth that was measured; `valid` is true at the step where a new
 // sample is released (its delay after `time`); otherwise the previous sample is repeated.
-struct ImuSample {
+struct SampleStamp {
   std::uint64_t step = 0;  // step of the measured truth (SimClock.step, the IDL sim_step)
   double time = 0.0;
   bool valid = false;
+
+  bool operator==(const SampleStamp&) const = default;
+};
+
+struct ImuSample : SampleStamp {
   Vec3 specific_force_body = Vec3::Zero();  // m/s^2
   Vec3 angular_rate_body = Vec3::Zero();    // rad/s
 
   bool operator==(const ImuSample&) const = default;
 };
 
-struct GnssSample {
-  std::uint64_t step = 0;  // step of the measured truth (SimClock.step, the IDL sim_step)
-  double time = 0.0;
-  bool valid = false;
+struct GnssSample : SampleStamp {
   Vec3 position_ned = Vec3::Zero();  // m
   Vec3 velocity_ned = Vec3::Zero();  // m/s
 
   bool operator==(const GnssSample&) const = default;
 };
 
-struct HeadingSample {
-  std::uint64_t step = 0;  // step of the measured truth (SimClock.step, the IDL sim_step)
-  double time = 0.0;
-  bool valid = false;
+struct HeadingSample : SampleStamp {
   double heading = 0.0;  // rad, magnetic = true (no declination), (-pi, pi]
 
   bool operator==(const HeadingSample&) const = default;
 };
 
-struct AirDataSample {
-  std::uint64_t step = 0;  // step of the measured truth (SimClock.step, the IDL sim_step)
-  double time = 0.0;
-  bool valid = false;
+struct AirDataSample : SampleStamp {
   double airspeed = 0.0;       // m/s, true airspeed
   double baro_altitude = 0.0;  // m, positive up
 

@@ -191,21 +191,21 @@ RecordingInfo recording_info(const std::string& path) {
   return read_info(reader);
 }
 
-ExportResult export_recording(const std::string& path, const std::string& out_dir,
-                              const std::string& vehicle_id) {
-  ExportResult result;
-  RecordingReader reader(path);
-  if (!reader.ok()) {
-    result.reason = reader.reason;
-    return result;
-  }
+namespace {
+
+// The topics the export reads, decoded.
+struct Topics {
   Decoded<helix::VehicleStatePubSubType> states{helix::TOPIC_VEHICLE_STATE};
   Decoded<helix::StateEstimatePubSubType> estimates{helix::TOPIC_STATE_ESTIMATE};
   Decoded<helix::TrackingStatusPubSubType> statuses{helix::TOPIC_TRACKING_STATUS};
   Decoded<helix::ActuatorCommandPubSubType> commands{helix::TOPIC_ACTUATOR_COMMAND};
   Decoded<helix::PlannedTrajectoryPubSubType> plans{helix::TOPIC_PLANNED_TRAJECTORY};
-  // Topic index -> decoder, for the topics recorded with this helix's type and schema version.
-  std::map<std::uint32_t, std::function<void(const Record&)>> decoders;
+};
+
+// Every record of the topics recorded with this helix's type and schema version, decoded; a
+// warning for each topic recorded otherwise and for the samples that could not be decoded.
+void decode(RecordingReader& reader, Topics& t, std::vector<std::string>& warnings) {
+  std::map<std::uint32_t, std::function<void(const Record&)>> decoders;  // topic index ->
   const auto& topics = reader.header().topics;
   auto wire = [&](auto& decoded, const char* type) {
     for (std::uint32_t i = 0; i < topics.size(); ++i) {
@@ -213,20 +213,19 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
         continue;
       }
       if (topics[i].type != type || topics[i].schema_version != helix::SCHEMA_VERSION) {
-        result.warnings.push_back(decoded.name + ": recorded as " + topics[i].type +
-                                  " schema version " + std::to_string(topics[i].schema_version) +
-                                  ", this helix reads " + type + " version " +
-                                  std::to_string(helix::SCHEMA_VERSION) + ": not exported");
+        warnings.push_back(decoded.name + ": recorded as " + topics[i].type + " schema version " +
+                           std::to_string(topics[i].schema_version) + ", this helix reads " + type +
+                           " version " + std::to_string(helix::SCHEMA_VERSION) + ": not exported");
       } else {
         decoders[i] = [&decoded](const Record& r) { decoded.add(r); };
       }
     }
   };
-  wire(states, "helix::VehicleState");
-  wire(estimates, "helix::StateEstimate");
-  wire(statuses, "helix::TrackingStatus");
-  wire(commands, "helix::ActuatorCommand");
-  wire(plans, "helix::PlannedTrajectory");
+  wire(t.states, "helix::VehicleState");
+  wire(t.estimates, "helix::StateEstimate");
+  wire(t.statuses, "helix::TrackingStatus");
+  wire(t.commands, "helix::ActuatorCommand");
+  wire(t.plans, "helix::PlannedTrajectory");
   Record r;
   while (reader.next(r)) {
     if (auto it = decoders.find(r.topic); it != decoders.end()) {
@@ -234,53 +233,56 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     }
   }
   if (!reader.warning.empty()) {
-    result.warnings.push_back(reader.warning);
+    warnings.push_back(reader.warning);
   }
-  states.report(result.warnings);
-  estimates.report(result.warnings);
-  statuses.report(result.warnings);
-  commands.report(result.warnings);
-  plans.report(result.warnings);
+  t.states.report(warnings);
+  t.estimates.report(warnings);
+  t.statuses.report(warnings);
+  t.commands.report(warnings);
+  t.plans.report(warnings);
+}
 
-  result.vehicle_id = vehicle_id;
-  if (vehicle_id.empty()) {
-    std::set<std::string> ids;
-    for (const auto& s : states.samples) {
-      ids.insert(s.vehicle_id().to_string());
-    }
-    for (const auto& s : statuses.samples) {
-      ids.insert(s.vehicle_id().to_string());
-    }
-    if (ids.size() > 1) {
-      std::string list;
-      for (const auto& id : ids) {
-        list += (list.empty() ? "" : ", ") + id;
-      }
-      result.reason =
-          path + ": samples of several vehicles (" + list + "): choose one with --vehicle-id";
-      return result;
-    }
-    if (ids.empty()) {
-      result.reason = path + ": no vehicle_state or tracking_status sample to export";
-      return result;
-    }
-    result.vehicle_id = *ids.begin();
+// The vehicle to export: the one asked for, else the only one with truth or tracking samples;
+// "" and the reason in `result` when there are several or none.
+std::string choose_vehicle(const Topics& t, const std::string& path, const std::string& asked,
+                           ExportResult& result) {
+  if (!asked.empty()) {
+    return asked;
   }
-  const std::string& id = result.vehicle_id;
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    result.reason = out_dir + ": cannot create the directory: " + ec.message();
-    return result;
+  std::set<std::string> ids;
+  for (const auto& s : t.states.samples) {
+    ids.insert(s.vehicle_id().to_string());
   }
-  const std::filesystem::path dir(out_dir);
-  const double start = reader.header().start_ns * 1e-9;
-  auto receive_time = [start](std::int64_t ns) { return ns * 1e-9 - start; };
+  for (const auto& s : t.statuses.samples) {
+    ids.insert(s.vehicle_id().to_string());
+  }
+  if (ids.size() > 1) {
+    std::string list;
+    for (const auto& id : ids) {
+      list += (list.empty() ? "" : ", ") + id;
+    }
+    result.reason =
+        path + ": samples of several vehicles (" + list + "): choose one with --vehicle-id";
+    return "";
+  }
+  if (ids.empty()) {
+    result.reason = path + ": no vehicle_state or tracking_status sample to export";
+    return "";
+  }
+  return *ids.begin();
+}
 
-  Csv vs(dir / "vehicle_state.csv",
-         "t,sim_step,n,e,d,v_n,v_e,v_d,v_body_x,v_body_y,v_body_z,p,q,r,phi,theta,psi,a1,b1,"
-         "theta0_mr,theta0_tr,load_factor,wind_n,wind_e,wind_d,receive_time");
-  // Truth per sim step: the first sample of each step (a repeated step is a second run).
+// Seconds since the recording's start of a receive time.
+struct ReceiveTime {
+  double start = 0.0;
+  double operator()(std::int64_t ns) const { return ns * 1e-9 - start; }
+};
+
+// vehicle_state.csv; returns the truth per sim step (the first sample of each step: a repeated
+// step is a second run).
+std::map<std::uint64_t, const helix::VehicleState*> write_states(
+    const Decoded<helix::VehicleStatePubSubType>& states, const std::string& id, ReceiveTime at,
+    Csv& csv, std::vector<std::string>& warnings) {
   std::map<std::uint64_t, const helix::VehicleState*> truth;
   std::uint64_t repeated = 0;
   for (std::size_t i = 0; i < states.samples.size(); ++i) {
@@ -288,7 +290,7 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     if (!of_vehicle(s, id)) {
       continue;
     }
-    auto& o = vs.row();
+    auto& o = csv.row();
     o << seconds(s.stamp()) << ',' << s.sim_step();
     put(o, s.r_ned());
     put(o, s.v_ned());
@@ -298,28 +300,29 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     put(o, s.controls());
     o << ',' << s.load_factor();
     put(o, s.wind_ned());
-    o << ',' << receive_time(states.receive_ns[i]) << '\n';
+    o << ',' << at(states.receive_ns[i]) << '\n';
     if (!truth.emplace(s.sim_step(), &s).second) {
       ++repeated;
     }
   }
   if (repeated > 0) {
-    result.warnings.push_back(std::string(helix::TOPIC_VEHICLE_STATE) + ": " +
-                              std::to_string(repeated) +
-                              " sim steps recorded twice (several runs?): flight.csv joins the "
-                              "first");
+    warnings.push_back(std::string(helix::TOPIC_VEHICLE_STATE) + ": " + std::to_string(repeated) +
+                       " sim steps recorded twice (several runs?): flight.csv joins the first");
   }
+  return truth;
+}
 
-  Csv se(dir / "state_estimate.csv",
-         "t,sim_step,status,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,load_factor,wind_n,wind_e,"
-         "wind_d,receive_time");
+// state_estimate.csv; returns the estimate per sim step.
+std::map<std::uint64_t, const helix::StateEstimate*> write_estimates(
+    const Decoded<helix::StateEstimatePubSubType>& estimates, const std::string& id, ReceiveTime at,
+    Csv& csv) {
   std::map<std::uint64_t, const helix::StateEstimate*> estimate_at;
   for (std::size_t i = 0; i < estimates.samples.size(); ++i) {
     const auto& s = estimates.samples[i];
     if (!of_vehicle(s, id)) {
       continue;
     }
-    auto& o = se.row();
+    auto& o = csv.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << static_cast<int>(s.status());
     put(o, s.r_ned());
     put(o, s.v_ned());
@@ -327,16 +330,54 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     put(o, s.attitude());
     o << ',' << s.load_factor();
     put(o, s.wind_ned());
-    o << ',' << receive_time(estimates.receive_ns[i]) << '\n';
+    o << ',' << at(estimates.receive_ns[i]) << '\n';
     estimate_at.emplace(s.sim_step(), &s);
   }
+  return estimate_at;
+}
 
-  Csv ts(dir / "tracking_status.csv",
-         "t,sim_step,mode,trajectory_request_id,trajectory_complete" + columns("") +
-             columns("_goal") +
-             ",error_n,error_e,error_d,chi_error,goal_t,load_factor,"
-             "load_factor_goal,a1,b1,theta0_mr,theta0_tr,a1_goal,b1_goal,theta0_mr_goal,"
-             "theta0_tr_goal,receive_time");
+// One row of flight.csv: the tracking status of a step joined with that step's truth and, when
+// the controller flew on it, its estimate.
+flight::FlightSample flight_sample(const helix::TrackingStatus& s, const helix::VehicleState& truth,
+                                   const helix::StateEstimate* estimate) {
+  const sim::Truth x = convert::from_idl(truth);
+  const control::OutputVector y_truth =
+      control::tracking_outputs(x.state.v_body, x.state.omega_body, x.state.attitude,
+                                control::speed_direction(x.state.v_body));
+  // r* = r - (r - r*) with r of the feedback the controller used: the step's estimate when the
+  // status's y matches it better than the truth's, else the truth (truth feedback).
+  const bool on_estimate =
+      estimate != nullptr && feedback_distance(estimate_outputs(*estimate), s.outputs()) <
+                                 feedback_distance(y_truth, s.outputs());
+  const kinematics::Vec3<double> r_feedback =
+      on_estimate ? convert::from_idl(estimate->r_ned()) : x.state.r_ned;
+  flight::FlightSample row;
+  row.t = x.time;
+  row.r_ned = x.state.r_ned;
+  row.r_goal = r_feedback - convert::from_idl(s.r_ned_error());
+  row.y = y_truth;
+  row.y_goal = outputs(s.outputs_goal());
+  row.load_factor = x.load_factor;
+  row.load_factor_goal = s.load_factor_goal();
+  row.controls = convert::from_idl(s.controls());
+  row.controls_goal = convert::from_idl(s.controls_goal());
+  row.mode = convert::from_idl(s.control_mode());
+  row.trajectory_complete = s.trajectory_complete();
+  row.scored = row.mode == control::ControlMode::kTracking && !row.trajectory_complete;
+  // 0 on truth feedback, as in-process: the estimator is then outside the loop, and which of
+  // its estimates the recording holds depends on the machine's load.
+  row.estimate_error =
+      on_estimate ? (convert::from_idl(estimate->r_ned()) - x.state.r_ned).norm() : 0.0;
+  return row;
+}
+
+// tracking_status.csv; returns the flight's samples (flight.csv), each status joined with the
+// truth of its sim step, a repeated step kept once.
+std::vector<flight::FlightSample> write_statuses(
+    const Decoded<helix::TrackingStatusPubSubType>& statuses, const std::string& id, ReceiveTime at,
+    const std::map<std::uint64_t, const helix::VehicleState*>& truth,
+    const std::map<std::uint64_t, const helix::StateEstimate*>& estimate_at, Csv& csv,
+    std::vector<std::string>& warnings) {
   std::vector<flight::FlightSample> flown;
   std::uint64_t unjoined = 0;
   for (std::size_t i = 0; i < statuses.samples.size(); ++i) {
@@ -344,7 +385,7 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
     if (!of_vehicle(s, id)) {
       continue;
     }
-    auto& o = ts.row();
+    auto& o = csv.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode()) << ','
       << s.trajectory_request_id() << ',' << (s.trajectory_complete() ? 1 : 0);
     put(o, s.outputs());
@@ -354,82 +395,49 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
       << s.load_factor_goal();
     put(o, s.controls());
     put(o, s.controls_goal());
-    o << ',' << receive_time(statuses.receive_ns[i]) << '\n';
-
+    o << ',' << at(statuses.receive_ns[i]) << '\n';
     const auto t = truth.find(s.sim_step());
     if (t == truth.end()) {
       ++unjoined;
       continue;
     }
-    const sim::Truth x = convert::from_idl(*t->second);
-    const control::OutputVector y_truth =
-        control::tracking_outputs(x.state.v_body, x.state.omega_body, x.state.attitude,
-                                  control::speed_direction(x.state.v_body));
-    // r* = r - (r - r*) with r of the feedback the controller used: the step's estimate when the
-    // status's y matches it better than the truth's, else the truth (truth feedback).
     const auto e = estimate_at.find(s.sim_step());
-    const bool on_estimate =
-        e != estimate_at.end() && feedback_distance(estimate_outputs(*e->second), s.outputs()) <
-                                      feedback_distance(y_truth, s.outputs());
-    const kinematics::Vec3<double> r_feedback =
-        on_estimate ? convert::from_idl(e->second->r_ned()) : x.state.r_ned;
-    flight::FlightSample row;
-    row.t = x.time;
-    row.r_ned = x.state.r_ned;
-    row.r_goal = r_feedback - convert::from_idl(s.r_ned_error());
-    row.y = y_truth;
-    row.y_goal = outputs(s.outputs_goal());
-    row.load_factor = x.load_factor;
-    row.load_factor_goal = s.load_factor_goal();
-    row.controls = convert::from_idl(s.controls());
-    row.controls_goal = convert::from_idl(s.controls_goal());
-    row.mode = convert::from_idl(s.control_mode());
-    row.trajectory_complete = s.trajectory_complete();
-    row.scored = row.mode == control::ControlMode::kTracking && !row.trajectory_complete;
-    // 0 on truth feedback, as in-process: the estimator is then outside the loop, and which of
-    // its estimates the recording holds depends on the machine's load.
-    row.estimate_error =
-        on_estimate ? (convert::from_idl(e->second->r_ned()) - x.state.r_ned).norm() : 0.0;
+    const flight::FlightSample row =
+        flight_sample(s, *t->second, e == estimate_at.end() ? nullptr : e->second);
     if (!flown.empty() && !(row.t > flown.back().t)) continue;  // a repeated step: kept once
     flown.push_back(row);
   }
-  const std::filesystem::path flight_path = dir / "flight.csv";
-  {
-    std::ofstream f(flight_path);
-    f << flight::write_flight_csv(flown);
-    if (!f) {
-      result.reason = flight_path.string() + ": cannot write";
-      return result;
-    }
-  }
   if (unjoined > 0) {
-    result.warnings.push_back(std::string(helix::TOPIC_TRACKING_STATUS) + ": " +
-                              std::to_string(unjoined) +
-                              " samples without the vehicle_state of their sim step: not in "
-                              "flight.csv");
+    warnings.push_back(std::string(helix::TOPIC_TRACKING_STATUS) + ": " + std::to_string(unjoined) +
+                       " samples without the vehicle_state of their sim step: not in flight.csv");
   }
+  return flown;
+}
 
-  Csv ac(dir / "actuator_command.csv", "t,sim_step,mode,a1,b1,theta0_mr,theta0_tr,receive_time");
+// actuator_command.csv.
+void write_commands(const Decoded<helix::ActuatorCommandPubSubType>& commands,
+                    const std::string& id, ReceiveTime at, Csv& csv) {
   for (std::size_t i = 0; i < commands.samples.size(); ++i) {
     const auto& s = commands.samples[i];
     if (!of_vehicle(s, id)) {
       continue;
     }
-    auto& o = ac.row();
+    auto& o = csv.row();
     o << seconds(s.stamp()) << ',' << s.sim_step() << ',' << mode_name(s.control_mode());
     put(o, s.controls());
-    o << ',' << receive_time(commands.receive_ns[i]) << '\n';
+    o << ',' << at(commands.receive_ns[i]) << '\n';
   }
+}
 
-  Csv pt(dir / "planned_trajectory.csv",
-         "request_id,status,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
-         "theta0_mr,theta0_tr,load_factor,primitive_index");
+// planned_trajectory.csv: every goal sample of every plan of the vehicle.
+void write_plans(const Decoded<helix::PlannedTrajectoryPubSubType>& plans, const std::string& id,
+                 Csv& csv) {
   for (const auto& p : plans.samples) {
     if (!of_vehicle(p, id)) {
       continue;
     }
     for (const helix::GoalSample& g : p.samples()) {
-      auto& o = pt.row();
+      auto& o = csv.row();
       o << p.request_id() << ',' << static_cast<int>(p.status()) << ','
         << static_cast<int>(p.planning_mode()) << ',' << g.t();
       put(o, g.r_ned());
@@ -440,6 +448,65 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
       o << ',' << g.load_factor() << ',' << g.primitive_index() << '\n';
     }
   }
+}
+
+}  // namespace
+
+ExportResult export_recording(const std::string& path, const std::string& out_dir,
+                              const std::string& vehicle_id) {
+  ExportResult result;
+  RecordingReader reader(path);
+  if (!reader.ok()) {
+    result.reason = reader.reason;
+    return result;
+  }
+  Topics topics;
+  decode(reader, topics, result.warnings);
+  result.vehicle_id = choose_vehicle(topics, path, vehicle_id, result);
+  if (result.vehicle_id.empty()) {
+    return result;
+  }
+  const std::string& id = result.vehicle_id;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    result.reason = out_dir + ": cannot create the directory: " + ec.message();
+    return result;
+  }
+  const std::filesystem::path dir(out_dir);
+  const ReceiveTime at{reader.header().start_ns * 1e-9};
+
+  Csv vs(dir / "vehicle_state.csv",
+         "t,sim_step,n,e,d,v_n,v_e,v_d,v_body_x,v_body_y,v_body_z,p,q,r,phi,theta,psi,a1,b1,"
+         "theta0_mr,theta0_tr,load_factor,wind_n,wind_e,wind_d,receive_time");
+  const auto truth = write_states(topics.states, id, at, vs, result.warnings);
+  Csv se(dir / "state_estimate.csv",
+         "t,sim_step,status,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,load_factor,wind_n,wind_e,"
+         "wind_d,receive_time");
+  const auto estimate_at = write_estimates(topics.estimates, id, at, se);
+  Csv ts(dir / "tracking_status.csv",
+         "t,sim_step,mode,trajectory_request_id,trajectory_complete" + columns("") +
+             columns("_goal") +
+             ",error_n,error_e,error_d,chi_error,goal_t,load_factor,"
+             "load_factor_goal,a1,b1,theta0_mr,theta0_tr,a1_goal,b1_goal,theta0_mr_goal,"
+             "theta0_tr_goal,receive_time");
+  const std::vector<flight::FlightSample> flown =
+      write_statuses(topics.statuses, id, at, truth, estimate_at, ts, result.warnings);
+  const std::filesystem::path flight_path = dir / "flight.csv";
+  {
+    std::ofstream f(flight_path);
+    f << flight::write_flight_csv(flown);
+    if (!f) {
+      result.reason = flight_path.string() + ": cannot write";
+      return result;
+    }
+  }
+  Csv ac(dir / "actuator_command.csv", "t,sim_step,mode,a1,b1,theta0_mr,theta0_tr,receive_time");
+  write_commands(topics.commands, id, at, ac);
+  Csv pt(dir / "planned_trajectory.csv",
+         "request_id,status,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
+         "theta0_mr,theta0_tr,load_factor,primitive_index");
+  write_plans(topics.plans, id, pt);
   for (Csv* c : {&vs, &se, &ts, &ac, &pt}) {
     if (!c->ok()) {
       result.reason = c->path() + ": cannot write";

@@ -81,16 +81,16 @@ class Replay {
     const double t = truth.time;
     vehicle_.state.write(hc::to_idl(truth, id));
     vehicle_.imu.write(hc::to_idl(
-        helix::sim::ImuSample{0, t, true, truth.specific_force_body, truth.state.omega_body}, id,
+        helix::sim::ImuSample{{0, t, true}, truth.specific_force_body, truth.state.omega_body}, id,
         seq_));
     vehicle_.gnss.write(
-        hc::to_idl(helix::sim::GnssSample{0, t, true, truth.state.r_ned, truth.velocity_ned}, id,
+        hc::to_idl(helix::sim::GnssSample{{0, t, true}, truth.state.r_ned, truth.velocity_ned}, id,
                    seq_, helix::sim::GnssConfig{}, helix::GeodeticPoint{}));
     vehicle_.heading.write(
-        hc::to_idl(helix::sim::HeadingSample{0, t, true, truth.state.attitude.psi}, id, seq_,
+        hc::to_idl(helix::sim::HeadingSample{{0, t, true}, truth.state.attitude.psi}, id, seq_,
                    helix::sim::HeadingConfig{}));
     vehicle_.air_data.write(
-        hc::to_idl(helix::sim::AirDataSample{0, t, true, truth.airspeed, -truth.state.r_ned.z()},
+        hc::to_idl(helix::sim::AirDataSample{{0, t, true}, truth.airspeed, -truth.state.r_ned.z()},
                    id, seq_, 0.0));
     ++seq_;
   }

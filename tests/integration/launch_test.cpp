@@ -49,15 +49,19 @@ double json_number(const std::string& out, const std::string& key) {
   return std::stod(out.substr(at + key.size() + 4));
 }
 
-// A launch of the system held up by its `hold` job for a minute, returned once that job runs.
-std::unique_ptr<Process> holding_launch(const std::string& run, int domain) {
-  auto launch = std::make_unique<Process>(
-      std::vector<std::string>{kHelix, "launch", kSystem, "--run-dir", run, "--domain",
-                               std::to_string(domain), "--var", "hold=60"},
-      launch_env(domain));
-  EXPECT_TRUE(launch->wait_for_output("job hold (pid", 60s)) << launch->output();
-  return launch;
-}
+// A launch of the system on `domain` in its own run folder, held up by its `hold` job for a
+// minute: returned once that job runs.
+struct HeldLaunch {
+  HeldLaunch(const std::string& test, int domain)
+      : run(run_folder(test, domain)),
+        process({kHelix, "launch", kSystem, "--run-dir", run, "--domain", std::to_string(domain),
+                 "--var", "hold=60"},
+                launch_env(domain)) {
+    EXPECT_TRUE(process.wait_for_output("job hold (pid", 60s)) << process.output();
+  }
+  std::string run;
+  Process process;
+};
 
 }  // namespace
 
@@ -100,11 +104,10 @@ TEST(Launch, StartsTheServicesByHealthAndPlansRemotely) {
 }
 
 TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
-  constexpr int kDomain = 181;
-  const std::string run = run_folder("kill", kDomain);
-  const auto held = holding_launch(run, kDomain);
-  Process& launch = *held;
+  HeldLaunch held("kill", 181);
   if (::testing::Test::HasFailure()) return;
+  Process& launch = held.process;
+  const std::string& run = held.run;
   const auto pids = launched_pids(launch.output());
   ASSERT_EQ(pids.count("smoother"), 1u) << launch.output();
   const int smoother = pids.at("smoother");
@@ -125,11 +128,10 @@ TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
 }
 
 TEST(Launch, SigintStopsEveryProcess) {
-  constexpr int kDomain = 182;
-  const std::string run = run_folder("sigint", kDomain);
-  const auto held = holding_launch(run, kDomain);
-  Process& launch = *held;
+  HeldLaunch held("sigint", 182);
   if (::testing::Test::HasFailure()) return;
+  Process& launch = held.process;
+  const std::string& run = held.run;
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(30s), 128 + SIGINT) << launch.output();
   const std::string out = launch.output();

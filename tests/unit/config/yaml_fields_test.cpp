@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -102,6 +107,47 @@ TEST(YamlFields, ParseAndReadFile) {
   EXPECT_EQ(syntax.rfind("bad.yaml: not valid YAML: ", 0), 0u) << syntax;
   EXPECT_EQ(error_of([] { read_text_file<TestError>("/nonexistent/x.yaml", "cannot open"); }),
             "/nonexistent/x.yaml: cannot open");
+}
+
+// yaml-cpp keeps both entries of a repeated key and a look-up finds the first: the second list
+// of way-points, or a repeated vehicle field, would be silently dropped (issue 14, defect 7).
+TEST(YamlFields, DuplicateKeysAreRefusedAnywhere) {
+  const Fields f("m.yaml");
+  EXPECT_EQ(error_of([&] { f.parse("waypoints: [1]\nspeeds: 2\nwaypoints: [3]", "bad"); }),
+            "m.yaml: waypoints: duplicate key");
+  EXPECT_EQ(error_of([&] { f.parse("main_rotor: {radius: 6.4, chord: 0.4, radius: 7}", "bad"); }),
+            "m.yaml: main_rotor.radius: duplicate key");
+  EXPECT_EQ(error_of([&] { f.parse("trims:\n  - {name: a}\n  - {name: b, name: c}", "bad"); }),
+            "m.yaml: trims[1].name: duplicate key");
+  EXPECT_EQ(error_of([&] { f.parse("a: {x: 1}\nb: {x: 1}", "bad"); }), "no error");
+}
+
+// A file that might never end is refused before it is read: a device such as /dev/zero (read
+// until the kernel killed the process, 24 GB, issue 14 defect 2), a FIFO, a folder; and a
+// regular file above the documented 16 MiB.
+TEST(YamlFields, EndlessOrHugeFilesAreRefusedBeforeReading) {
+  EXPECT_EQ(error_of([] { read_text_file<TestError>("/dev/zero", "cannot open"); }),
+            "/dev/zero: not a regular file");
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("helix-yaml-fields-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string fifo = (dir / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of([&] { read_text_file<TestError>(fifo, "cannot open"); }),
+            fifo + ": not a regular file");
+  EXPECT_EQ(error_of([&] { read_text_file<TestError>(dir.string(), "cannot open"); }),
+            dir.string() + ": not a regular file");
+  const std::string big = (dir / "big.yaml").string();
+  {
+    std::ofstream out(big);
+    out << "a: 1\n";
+  }
+  std::filesystem::resize_file(big, kMaxTextFileBytes + 1);
+  EXPECT_EQ(error_of([&] { read_text_file<TestError>(big, "cannot open"); }),
+            big + ": larger than 16 MiB");
+  std::filesystem::resize_file(big, kMaxTextFileBytes);
+  EXPECT_EQ(read_text_file<TestError>(big, "cannot open").size(), kMaxTextFileBytes);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

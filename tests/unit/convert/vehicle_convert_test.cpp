@@ -73,7 +73,7 @@ TEST(VehicleConvert, VehicleStateCarriesTheAttitudeAsAQuaternionToo) {
 
 TEST(VehicleConvert, ImuSampleRoundTrip) {
   Distinct d;
-  const sim::ImuSample imu{987654321ULL, 12.5, true, d.vec3(), d.vec3()};
+  const sim::ImuSample imu{{987654321ULL, 12.5, true}, d.vec3(), d.vec3()};
   const helix::ImuSample idl = to_idl(imu, "lynx-1", 77);
   EXPECT_EQ(idl.sequence_number(), 77u);
   EXPECT_EQ(idl.sim_step(), imu.step);
@@ -84,7 +84,7 @@ TEST(VehicleConvert, ImuSampleRoundTrip) {
 
 TEST(VehicleConvert, GnssSamplePlacesTheFixOnWgs84AroundTheOrigin) {
   Distinct d;
-  const sim::GnssSample gnss{5550ULL, 27.75, true, d.vec3(), d.vec3()};
+  const sim::GnssSample gnss{{5550ULL, 27.75, true}, d.vec3(), d.vec3()};
   sim::GnssConfig config;
   config.position.noise_sd = d.vec3();
   config.velocity.noise_sd = d.vec3();
@@ -113,7 +113,7 @@ TEST(VehicleConvert, GnssSamplePlacesTheFixOnWgs84AroundTheOrigin) {
 
 TEST(VehicleConvert, HeadingSampleRoundTrip) {
   Distinct d;
-  const sim::HeadingSample heading{42ULL, 0.375, true, d.value()};
+  const sim::HeadingSample heading{{42ULL, 0.375, true}, d.value()};
   sim::HeadingConfig config;
   config.heading.noise_sd = d.positive();
   const helix::HeadingSample idl = to_idl(heading, "lynx-1", 9, config);
@@ -131,7 +131,7 @@ TEST(VehicleConvert, HeadingSampleRoundTrip) {
 }
 
 TEST(VehicleConvert, AirDataCarriesTheIsaPressureAndTemperature) {
-  const sim::AirDataSample air{8ULL, 1.5, true, 23.456789012345678, 1000.0};
+  const sim::AirDataSample air{{8ULL, 1.5, true}, 23.456789012345678, 1000.0};
   const helix::AirDataSample idl = to_idl(air, "lynx-1", 5, 7.25);
   EXPECT_NEAR(idl.static_pressure(), 89874.6, 0.06);     // ISA table, 1000 m
   EXPECT_NEAR(idl.temperature(), 281.65 + 7.25, 1e-12);  // ISA + 7.25 K
@@ -143,8 +143,9 @@ TEST(VehicleConvert, AirDataCarriesTheIsaPressureAndTemperature) {
   EXPECT_EQ(back.airspeed, air.airspeed);
   EXPECT_EQ(back.baro_altitude, air.baro_altitude);
   EXPECT_TRUE(to_idl(back, "lynx-1", 5, 7.25) == idl);
-  EXPECT_NEAR(to_idl(sim::AirDataSample{0, 0.0, true, 0.0, 5000.0}, "v", 0, 0.0).static_pressure(),
-              54019.9, 0.06);
+  EXPECT_NEAR(
+      to_idl(sim::AirDataSample{{0, 0.0, true}, 0.0, 5000.0}, "v", 0, 0.0).static_pressure(),
+      54019.9, 0.06);
   helix::AirDataSample hover = idl;
   hover.airspeed_valid(false);
   EXPECT_TRUE(std::isnan(from_idl(hover).airspeed));

@@ -48,6 +48,7 @@ TEST(MissionFile, ErrorsNameTheField) {
                "speeds: expected 2");
   expect_error("waypoints: [[0,0,0]]\nspeeds: 20\n", "waypoints: need at least 2");
   expect_error("[1, 2", "not valid YAML");
+  expect_error(ok + "waypoints: [[0, 0, 0], [0, 500, 0]]\n", "m.yaml: waypoints: duplicate key");
   try {
     load_mission_file("/nonexistent/mission.yaml");
     ADD_FAILURE();
