@@ -166,7 +166,15 @@ class SimService {
   std::optional<helix::ActuatorCommand> wait_command(std::uint64_t k) {
     const auto deadline = Clock::now() + to_ms(options_.lockstep_timeout);
     helix::ActuatorCommand c;
+    auto resend = Clock::now() + std::chrono::milliseconds(500);
     while (Clock::now() < deadline) {
+      // SimClock 0 again every 0.5 s until it is answered: a reader matched after it was written
+      // (the controller's, discovered later than the estimator's under load) would never hear
+      // it, and the loop would stall. Later steps follow an answer, so their readers are there.
+      if (k == 0 && Clock::now() >= resend) {
+        clock_writer_.write(last_clock_);
+        resend += std::chrono::milliseconds(500);
+      }
       if (command_reader_.take(c, std::chrono::milliseconds(100))) {
         if (accept(c) && c.sim_step() == k) {
           return c;
@@ -196,8 +204,9 @@ class SimService {
       vehicle_.air_data.write(hc::to_idl(out.sensors.air_data, id, air_data_seq_++,
                                          sim_->config().environment.temperature_offset));
     }
-    clock_writer_.write(hc::to_idl_clock(out, run_id(), sim_->step_period(), lock_step_,
-                                         helix::SIM_RUN_STATE_RUNNING, hd::wall_clock_now()));
+    last_clock_ = hc::to_idl_clock(out, run_id(), sim_->step_period(), lock_step_,
+                                   helix::SIM_RUN_STATE_RUNNING, hd::wall_clock_now());
+    clock_writer_.write(last_clock_);
     if (recorder_) {
       recorder_->write(helix::sim::to_log_row(out.truth));
     }
@@ -237,6 +246,7 @@ class SimService {
   hd::HealthReporter health_;
   helix::services::VehicleWriters vehicle_;
   hd::Writer<helix::SimClockPubSubType> clock_writer_;
+  helix::SimClock last_clock_;  // the last step published
   hd::Reader<helix::ActuatorCommandPubSubType> command_reader_;
   std::optional<helix::sim::FlightLogWriter> recorder_;
   helix::GeodeticPoint origin_;
