@@ -172,9 +172,11 @@ std::string read_text_file(const std::string& path, const std::string& problem) 
   if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
     throw Error(path + ": not a regular file");
   }
-  if (!ec && std::filesystem::is_regular_file(status) &&
-      std::filesystem::file_size(path, ec) > kMaxTextFileBytes && !ec) {
-    throw Error(path + ": larger than 16 MiB");
+  if (!ec && std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxTextFileBytes) {
+      throw Error(path + ": larger than 16 MiB");
+    }
   }
   std::ifstream in(path);
   if (!in) {

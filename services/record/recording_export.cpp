@@ -205,7 +205,7 @@ struct Topics {
 // Every record of the topics recorded with this helix's type and schema version, decoded; a
 // warning for each topic recorded otherwise and for the samples that could not be decoded.
 void decode(RecordingReader& reader, Topics& t, std::vector<std::string>& warnings) {
-  std::map<std::uint32_t, std::function<void(const Record&)>> decoders;  // topic index ->
+  std::map<std::uint32_t, std::function<void(const Record&)>> decoders;  // topic index -> decoder
   const auto& topics = reader.header().topics;
   auto wire = [&](auto& decoded, const char* type) {
     for (std::uint32_t i = 0; i < topics.size(); ++i) {
