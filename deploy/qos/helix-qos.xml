@@ -12,12 +12,20 @@
                  (10 missed samples at 50 Hz).
   helix.command  requests and replies (path requests, primitive requests): RELIABLE,
                  volatile, KEEP_ALL.
-  helix.reply    replies to requests (primitive replies): RELIABLE, TRANSIENT_LOCAL,
-                 KEEP_LAST 32 per key, so a requester whose reader matches the server's
-                 writer only after the answer was sent still receives it (it filters on
-                 requester and request_id).
+  helix.reply    replies to requests (primitive and plan replies): RELIABLE, TRANSIENT_LOCAL,
+                 KEEP_LAST 64 per key (plan replies have no key: 64 in all), so a requester
+                 whose reader matches the server's writer only after the answer was sent
+                 still receives it (it filters on requester and request_id).
   helix.health   heartbeats at 1 Hz: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per service,
                  3 s deadline (a monitor joining late sees each service's last beat).
+
+  Resource limits, set on purpose (Fast DDS's default is 10 instances, and a durable writer
+  whose instances are full refuses to write): every keyed class holds up to MAX_VEHICLES = 64
+  instances (idl/common.idl; vehicles, or libraries), health up to 512 (8 services per vehicle),
+  commands up to 256 (a request for a vehicle beyond the limit must still reach the service
+  that answers it with the reason); samples per instance = the history depth (KEEP_ALL
+  commands: 64 waiting per key).
+  tests/unit/dds/qos_limits_test.cpp checks these numbers against the contract.
 
   Liveliness: every writer asserts AUTOMATIC liveliness with a 2 s lease, so a reader
   notices a dead peer (kill -9, lost host) within about 2 s. Unbounded sequences
@@ -40,6 +48,8 @@
     <data_writer profile_name="helix.durable.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -61,6 +71,8 @@
     <data_reader profile_name="helix.durable.reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -76,6 +88,8 @@
     <data_writer profile_name="helix.stream.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -98,6 +112,8 @@
     <data_reader profile_name="helix.stream.reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -114,6 +130,8 @@
     <data_writer profile_name="helix.command.writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -135,6 +153,8 @@
     <data_reader profile_name="helix.command.reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>16384</max_samples><max_instances>256</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -149,7 +169,9 @@
 
     <data_writer profile_name="helix.reply.writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -170,7 +192,9 @@
     </data_writer>
     <data_reader profile_name="helix.reply.reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance><allocated_samples>8</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -186,6 +210,8 @@
     <data_writer profile_name="helix.health.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -202,6 +228,8 @@
     <data_reader profile_name="helix.health.reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>512</max_samples><max_instances>512</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>

@@ -1,5 +1,5 @@
 // `helix plan --remote`: the mission sent as a PathRequest over DDS to helix-smoother, and its
-// PlannedTrajectory awaited (plan_remote_command.cpp).
+// PlanReply and accepted PlannedTrajectory awaited (plan_remote_command.cpp).
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // `helix plan --remote`: a mission file sent as a path request to helix-smoother over DDS (the
 // request made by mission_convert, so it plans exactly as `helix plan` plans the file with the
-// same library), the PlannedTrajectory answering it awaited and summarised.
+// same library), the PlanReply answering it awaited, then the accepted PlannedTrajectory, and
+// summarised.
 #include <unistd.h>
 
 #include <chrono>
@@ -35,9 +36,11 @@ bool is_trim(const helix::PlannedPrimitive& p) {
   return p.primitive_kind() == helix::PRIMITIVE_KIND_TRIM;
 }
 
-// The reply under the keys of `helix plan --json` (deploy/plot_plan.py reads either).
-nlohmann::json reply_json(const helix::PlannedTrajectory& plan, const smoother::MissionFile& m) {
-  const bool ok = plan.status() == helix::PLAN_STATUS_ACCEPTED;
+// The reply and its plan (empty when rejected) under the keys of `helix plan --json`
+// (deploy/plot_plan.py reads either).
+nlohmann::json reply_json(const helix::PlanReply& reply, const helix::PlannedTrajectory& plan,
+                          const smoother::MissionFile& m) {
+  const bool ok = reply.status() == helix::PLAN_STATUS_ACCEPTED;
   nlohmann::json primitives = nlohmann::json::array();
   for (const helix::PlannedPrimitive& p : plan.primitives()) {
     primitives.push_back({{"kind", is_trim(p) ? "trim" : "maneuver"},
@@ -65,18 +68,18 @@ nlohmann::json reply_json(const helix::PlannedTrajectory& plan, const smoother::
                        {"primitive", s.primitive_index()}});
   }
   return {{"mission", m.name},
-          {"library", plan.library_id().to_string()},
-          {"library_revision", plan.library_revision()},
+          {"library", reply.library_id().to_string()},
+          {"library_revision", reply.library_revision()},
           {"mode", smoother::to_string(m.options.mode)},
           {"strategy", smoother::to_string(m.options.strategy)},
           {"ok", ok},
-          {"reason", plan.reason()},
-          {"vehicle_id", plan.vehicle_id().to_string()},
-          {"request_id", plan.request_id()},
-          {"total_time", plan.total_duration()},
+          {"reason", reply.reason()},
+          {"vehicle_id", reply.vehicle_id().to_string()},
+          {"request_id", reply.request_id()},
+          {"total_time", reply.total_duration()},
           {"cosine_support", plan.cosine_support()},
-          {"max_load_factor", plan.max_load_factor()},
-          {"compute_time", plan.compute_time()},
+          {"max_load_factor", reply.max_load_factor()},
+          {"compute_time", reply.compute_time()},
           {"sample_period", plan.sample_period()},
           {"primitives", primitives},
           {"sample_fields",
@@ -85,13 +88,14 @@ nlohmann::json reply_json(const helix::PlannedTrajectory& plan, const smoother::
           {"samples", samples}};
 }
 
-void print_summary(const helix::PlannedTrajectory& plan, const smoother::MissionFile& m) {
-  const bool ok = plan.status() == helix::PLAN_STATUS_ACCEPTED;
+void print_summary(const helix::PlanReply& reply, const helix::PlannedTrajectory& plan,
+                   const smoother::MissionFile& m) {
+  const bool ok = reply.status() == helix::PLAN_STATUS_ACCEPTED;
   std::cout << (ok ? "ACCEPTED" : "REJECTED") << ": mission "
-            << (m.name.empty() ? "(unnamed)" : m.name) << " for '" << plan.vehicle_id().to_string()
-            << "', " << smoother::to_string(m.options.mode) << ", request " << plan.request_id()
+            << (m.name.empty() ? "(unnamed)" : m.name) << " for '" << reply.vehicle_id().to_string()
+            << "', " << smoother::to_string(m.options.mode) << ", request " << reply.request_id()
             << '\n';
-  std::cout << "reason: " << (plan.reason().empty() ? "(none)" : plan.reason()) << '\n';
+  std::cout << "reason: " << (reply.reason().empty() ? "(none)" : reply.reason()) << '\n';
   if (!ok) return;
   std::size_t maneuvers = 0;
   for (const helix::PlannedPrimitive& p : plan.primitives()) maneuvers += is_trim(p) ? 0 : 1;
@@ -135,6 +139,7 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
   request.library_id(o.library_id);
   request.stamp(hd::wall_clock_now());
   hd::Participant participant(hd::participant_options(o.dds, "helix-plan"));
+  hd::Reader<helix::PlanReplyPubSubType> replies(participant, helix::TOPIC_PLAN_REPLY);
   hd::Reader<helix::PlannedTrajectoryPubSubType> plans(participant,
                                                        helix::TOPIC_PLANNED_TRAJECTORY);
   hd::Writer<helix::PathRequestPubSubType> requests(participant, helix::TOPIC_PATH_REQUEST);
@@ -142,34 +147,46 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
     throw CliError("no helix-smoother matched on domain " +
                    std::to_string(participant.domain_id()) + " within " + seconds(o.timeout));
   }
-  // The smoother is the only writer of planned trajectories: wait for it too (another reader of
-  // path requests, e.g. a recorder, may be the one matched first).
-  if (!plans.wait_for_matched(1, timeout)) {
-    throw CliError("no helix-smoother's planned trajectories on domain " +
+  // The smoother is the only writer of plan replies: wait for it too (another reader of path
+  // requests, e.g. a recorder, may be the one matched first).
+  if (!replies.wait_for_matched(1, timeout)) {
+    throw CliError("no helix-smoother's plan replies on domain " +
                    std::to_string(participant.domain_id()) + " within " + seconds(o.timeout));
   }
+  const auto ours = [&requester](const auto& answer) {
+    return answer.requester().to_string() == requester && answer.request_id() == 1;
+  };
+  const auto timed_out = [&](const std::string& what) {
+    return CliError("no " + what + " for request 1 of '" + requester + "' within " +
+                    seconds(o.timeout) + " on domain " + std::to_string(participant.domain_id()));
+  };
   requests.write(request);
   // Until the reply: the request again every 2 s (its reader may have been matched after the
   // first write; a request is volatile). The smoother answers each; the first answer is taken.
   auto resend = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  helix::PlannedTrajectory plan;
+  helix::PlanReply reply;
   for (;;) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= resend) {
       requests.write(request);
       resend = now + std::chrono::seconds(2);
     }
-    if (now >= deadline) {
-      throw CliError("no planned trajectory for request 1 of '" + requester + "' within " +
-                     seconds(o.timeout) + " on domain " + std::to_string(participant.domain_id()));
-    }
+    if (now >= deadline) throw timed_out("plan reply");
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
-    if (plans.take(plan, std::min(left, std::chrono::milliseconds(100))) &&
-        plan.requester().to_string() == requester && plan.request_id() == 1) {
-      break;
+    if (replies.take(reply, std::min(left, std::chrono::milliseconds(100))) && ours(reply)) break;
+  }
+  // An accepted request's plan is the vehicle's durable sample: it arrives even if its reader
+  // matched late, unless a later accepted request for the vehicle replaced it first.
+  helix::PlannedTrajectory plan;
+  if (reply.status() == helix::PLAN_STATUS_ACCEPTED) {
+    for (;;) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now >= deadline) throw timed_out("planned trajectory (accepted; replaced since?)");
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
+      if (plans.take(plan, std::min(left, std::chrono::milliseconds(100))) && ours(plan)) break;
     }
   }
-  const nlohmann::json json = reply_json(plan, mission);
+  const nlohmann::json json = reply_json(reply, plan, mission);
   if (!o.out.empty()) {
     std::ofstream out(o.out);
     out << json.dump(1) << '\n';
@@ -178,10 +195,10 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
   if (o.json) {
     std::cout << json.dump(1) << '\n';
   } else {
-    print_summary(plan, mission);
+    print_summary(reply, plan, mission);
   }
-  if (plan.status() != helix::PLAN_STATUS_ACCEPTED) {
-    throw CliError("plan rejected by helix-smoother: " + plan.reason());
+  if (reply.status() != helix::PLAN_STATUS_ACCEPTED) {
+    throw CliError("plan rejected by helix-smoother: " + reply.reason());
   }
 }
 

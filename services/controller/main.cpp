@@ -126,10 +126,6 @@ class ControllerService {
     helix::PlannedTrajectory plan;
     while (plan_reader_.take(plan)) {
       if (plan.vehicle_id().to_string() != o_.vehicle_id) continue;
-      if (plan.status() != helix::PLAN_STATUS_ACCEPTED) {
-        std::cout << "plan " << plan.request_id() << " not ACCEPTED: ignored" << std::endl;
-        continue;
-      }
       plan_ = plan;
       take_plan();
     }

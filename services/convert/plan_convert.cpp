@@ -140,25 +140,49 @@ helix::GoalSample to_idl(const smoother::GoalSample& g) {
 
 }  // namespace
 
-helix::PlannedTrajectory rejection(const helix::PathRequest& r, const std::string& reason,
-                                   const helix::Time& stamp) {
-  auto out = echo(r, stamp);
+helix::PlanReply rejected_reply(const helix::PathRequest& r, const std::string& reason,
+                                double compute_time, const helix::Time& stamp) {
+  helix::PlanReply out;
+  out.schema_version(helix::SCHEMA_VERSION);
+  out.vehicle_id(r.vehicle_id());
+  out.requester(r.requester());
+  out.request_id(r.request_id());
+  out.stamp(stamp);
   out.status(helix::PLAN_STATUS_REJECTED);
   out.reason(reason);
+  out.compute_time(compute_time);
+  return out;
+}
+
+helix::PlanReply accepted_reply(const helix::PlannedTrajectory& plan, const helix::Time& stamp) {
+  helix::PlanReply out;
+  out.schema_version(helix::SCHEMA_VERSION);
+  out.vehicle_id(plan.vehicle_id());
+  out.requester(plan.requester());
+  out.request_id(plan.request_id());
+  out.stamp(stamp);
+  out.status(helix::PLAN_STATUS_ACCEPTED);
+  out.library_id(plan.library_id());
+  out.library_revision(plan.library_revision());
+  out.total_duration(plan.total_duration());
+  out.max_load_factor(plan.max_load_factor());
+  out.compute_time(plan.compute_time());
+  out.primitive_count(static_cast<uint32_t>(plan.primitives().size()));
+  out.sample_count(static_cast<uint32_t>(plan.samples().size()));
   return out;
 }
 
 helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother::Smoother& s,
                                      const library::MotionLibrary& lib, double compute_time,
                                      const helix::Time& stamp) {
-  auto out = s.status().ok() ? echo(r, stamp) : rejection(r, s.status().reason.data(), stamp);
+  if (!s.status().ok()) {
+    throw std::invalid_argument(std::string("plan_to_idl: the smoother's last plan failed (") +
+                                s.status().reason.data() + ")");
+  }
+  auto out = echo(r, stamp);
   out.library_id(lib.library_id);
   out.library_revision(lib.revision);
   out.compute_time(compute_time);
-  if (!s.status().ok()) {
-    return out;
-  }
-  out.status(helix::PLAN_STATUS_ACCEPTED);
   out.total_duration(s.total_time());
   const auto primitives = s.primitives();
   for (const auto& p : primitives) {
@@ -191,7 +215,6 @@ TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
     bad("schema_version " + std::to_string(plan.schema_version()) + ", expected " +
         std::to_string(helix::SCHEMA_VERSION));
   }
-  if (plan.status() != helix::PLAN_STATUS_ACCEPTED) bad("not ACCEPTED (" + plan.reason() + ")");
   if (plan.library_id().to_string() != library.library_id ||
       plan.library_revision() != library.revision) {
     bad("of library " + plan.library_id().to_string() + " revision " +

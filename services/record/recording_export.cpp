@@ -438,8 +438,7 @@ void write_plans(const Decoded<helix::PlannedTrajectoryPubSubType>& plans, const
     }
     for (const helix::GoalSample& g : p.samples()) {
       auto& o = csv.row();
-      o << p.request_id() << ',' << static_cast<int>(p.status()) << ','
-        << static_cast<int>(p.planning_mode()) << ',' << g.t();
+      o << p.request_id() << ',' << static_cast<int>(p.planning_mode()) << ',' << g.t();
       put(o, g.r_ned());
       put(o, g.v_ned());
       put(o, g.omega_body());
@@ -504,7 +503,7 @@ ExportResult export_recording(const std::string& path, const std::string& out_di
   Csv ac(dir / "actuator_command.csv", "t,sim_step,mode,a1,b1,theta0_mr,theta0_tr,receive_time");
   write_commands(topics.commands, id, at, ac);
   Csv pt(dir / "planned_trajectory.csv",
-         "request_id,status,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
+         "request_id,planning_mode,t,n,e,d,v_n,v_e,v_d,p,q,r,phi,theta,psi,a1,b1,"
          "theta0_mr,theta0_tr,load_factor,primitive_index");
   write_plans(topics.plans, id, pt);
   for (Csv* c : {&vs, &se, &ts, &ac, &pt}) {

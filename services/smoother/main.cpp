@@ -1,10 +1,13 @@
 // helix-smoother: compatibilizes way-point paths (section III) in hard real time. It takes
 // the motion library from helix-library-server (durable topic: the current revision arrives
-// whenever the server runs), answers every PathRequest with a PlannedTrajectory (durable,
-// keyed by vehicle; rejected requests too, with their reason) and publishes its heartbeat.
+// whenever the server runs), answers every PathRequest with a PlanReply (ACCEPTED, or REJECTED
+// with the reason), publishes each accepted plan as the vehicle's PlannedTrajectory (durable,
+// keyed by vehicle, at most MAX_VEHICLES vehicles) and publishes its heartbeat.
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <set>
+#include <string>
 
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
@@ -37,7 +40,8 @@ class SmootherService {
         health_(participant_, "helix-smoother", ""),
         library_reader_(participant_, helix::TOPIC_MOTION_LIBRARY),
         request_reader_(participant_, helix::TOPIC_PATH_REQUEST),
-        plan_writer_(participant_, helix::TOPIC_PLANNED_TRAJECTORY) {}
+        plan_writer_(participant_, helix::TOPIC_PLANNED_TRAJECTORY),
+        reply_writer_(participant_, helix::TOPIC_PLAN_REPLY) {}
 
   int run() {
     health_.set_state(helix::HEALTH_STATE_DEGRADED, "waiting for a motion library");
@@ -78,23 +82,54 @@ class SmootherService {
   }
 
   void answer(const helix::PathRequest& request) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&start] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     const auto asked =
         hc::mission_from_idl(request, library_.get(), options_.capacities.max_waypoints);
-    helix::PlannedTrajectory plan;
+    helix::PlanReply reply;
     if (!asked.ok()) {
-      plan = hc::rejection(request, asked.reason, hd::wall_clock_now());
+      reply = hc::rejected_reply(request, asked.reason, elapsed(), hd::wall_clock_now());
+    } else if (!smoother_->plan(asked.mission.mission(), asked.mission.options).ok()) {
+      reply = hc::rejected_reply(request, smoother_->status().reason.data(), elapsed(),
+                                 hd::wall_clock_now());
     } else {
-      const auto start = std::chrono::steady_clock::now();
-      smoother_->plan(asked.mission.mission(), asked.mission.options);
-      const double compute_time =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      plan = hc::plan_to_idl(request, *smoother_, *library_, compute_time, hd::wall_clock_now());
+      reply = publish(request, elapsed());
     }
-    plan_writer_.write(plan);
-    std::cout << "request " << request.request_id() << " for '" << request.vehicle_id().to_string()
-              << "': " << (plan.status() == helix::PLAN_STATUS_ACCEPTED ? "accepted" : "rejected")
-              << (plan.reason().empty() ? "" : " (" + plan.reason() + ")") << ", "
-              << plan.samples().size() << " samples" << std::endl;
+    try {
+      reply_writer_.write(reply);
+    } catch (const hd::DdsError& error) {
+      health_.set_state(helix::HEALTH_STATE_DEGRADED, error.what());
+    }
+    std::cout << "request " << request.request_id() << " of '" << request.requester().to_string()
+              << "' for '" << request.vehicle_id().to_string()
+              << "': " << (reply.status() == helix::PLAN_STATUS_ACCEPTED ? "accepted" : "rejected")
+              << (reply.reason().empty() ? "" : " (" + reply.reason() + ")") << ", "
+              << reply.sample_count() << " samples" << std::endl;
+  }
+
+  // The accepted plan as the vehicle's durable sample, unless that would exceed the vehicles
+  // the writer holds (a full history is an answered rejection, not an exit).
+  helix::PlanReply publish(const helix::PathRequest& request, double compute_time) {
+    const std::string vehicle = request.vehicle_id().to_string();
+    if (!vehicles_.contains(vehicle) && vehicles_.size() >= helix::MAX_VEHICLES) {
+      return hc::rejected_reply(
+          request,
+          "helix-smoother holds the plans of " + std::to_string(helix::MAX_VEHICLES) +
+              " vehicles (MAX_VEHICLES): no room for vehicle '" + vehicle + "'",
+          compute_time, hd::wall_clock_now());
+    }
+    const auto plan =
+        hc::plan_to_idl(request, *smoother_, *library_, compute_time, hd::wall_clock_now());
+    try {
+      plan_writer_.write(plan);
+    } catch (const hd::DdsError& error) {
+      return hc::rejected_reply(request, std::string("the plan was not published: ") + error.what(),
+                                compute_time, hd::wall_clock_now());
+    }
+    vehicles_.insert(vehicle);
+    return hc::accepted_reply(plan, hd::wall_clock_now());
   }
 
   Options options_;
@@ -103,6 +138,8 @@ class SmootherService {
   hd::Reader<helix::MotionLibraryPubSubType> library_reader_;
   hd::Reader<helix::PathRequestPubSubType> request_reader_;
   hd::Writer<helix::PlannedTrajectoryPubSubType> plan_writer_;
+  hd::Writer<helix::PlanReplyPubSubType> reply_writer_;
+  std::set<std::string> vehicles_;  // those with a plan in plan_writer_'s history
   std::unique_ptr<helix::library::MotionLibrary> library_;
   std::unique_ptr<helix::smoother::Smoother> smoother_;
 };

@@ -57,6 +57,8 @@ endfunction()
 
 # The DDS layer: topics, QoS, discovery, the CLI's subscribers.
 helix_integration_test(helix_test_integration dds_layer_test.cpp TIMEOUT 120)
+# The QoS profiles' resource limits against the contract (in-process, one participant).
+helix_integration_test(helix_test_qos_limits qos_limits_test.cpp TIMEOUT 60 LIBRARIES helix_dds)
 # helix-library-server: a late joiner gets the library, trim requests, refusals.
 helix_integration_test(helix_test_library_server library_server_test.cpp TIMEOUT 300)
 # helix-smoother fed by helix-library-server.

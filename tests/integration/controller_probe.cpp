@@ -67,8 +67,7 @@ int run(const std::string& vehicle_id, double timeout) {
   helix::StateEstimate estimate;
   helix::ActuatorCommand command;
   while (Clock::now() < deadline) {
-    if (plans.take(plan) && plan.vehicle_id().to_string() == vehicle_id &&
-        plan.status() == helix::PLAN_STATUS_ACCEPTED) {
+    if (plans.take(plan) && plan.vehicle_id().to_string() == vehicle_id) {
       path.clear();
       for (const auto& g : plan.samples())
         path.push_back({g.r_ned().x(), g.r_ned().y(), g.r_ned().z()});

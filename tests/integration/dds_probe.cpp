@@ -3,6 +3,8 @@
 //     print "written", then keep the writer alive T ms or until SIGTERM.
 //   read-trajectory --points N [--timeout-ms T]: wait for the trajectory, compare every
 //     field with the expected one; exit 0 when identical, 2 when different, 3 on timeout.
+//   read-plan --vehicle-id V [--timeout-ms T]: join late and print the vehicle's current plan,
+//     "plan of V: request R of Q, S samples"; exit 3 when none arrives within T ms.
 // Domain id and QoS file come from the DDS layer's usual sources (HELIX_DOMAIN_ID, ...).
 #include <chrono>
 #include <iostream>
@@ -56,23 +58,46 @@ int read_trajectory(std::size_t points, long timeout_ms) {
   return 0;
 }
 
+int read_plan(const std::string& vehicle_id, long timeout_ms) {
+  helix::dds::Participant participant(options("helix_dds_probe.plan"));
+  helix::dds::Reader<helix::PlannedTrajectoryPubSubType> reader(participant,
+                                                                helix::TOPIC_PLANNED_TRAJECTORY);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  helix::PlannedTrajectory plan;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (reader.take(plan, std::chrono::milliseconds(100)) &&
+        plan.vehicle_id().to_string() == vehicle_id) {
+      std::cout << "plan of " << vehicle_id << ": request " << plan.request_id() << " of "
+                << plan.requester().to_string() << ", " << plan.samples().size() << " samples"
+                << std::endl;
+      return 0;
+    }
+  }
+  std::cout << "no plan of " << vehicle_id << " within " << timeout_ms << " ms" << std::endl;
+  return 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   helix::dds::block_shutdown_signals();
   try {
     if (argc < 2) {
-      throw helix::dds::DdsError("usage: helix_dds_probe write-trajectory|read-trajectory ...");
+      throw helix::dds::DdsError(
+          "usage: helix_dds_probe write-trajectory|read-trajectory|read-plan ...");
     }
     const std::string mode = argv[1];
     std::size_t points = 2000;
     long ms = 10000;
+    std::string vehicle_id = "lynx-1";
     for (int i = 2; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       if (flag == "--points") {
         points = std::stoul(argv[i + 1]);
       } else if (flag == "--hold-ms" || flag == "--timeout-ms") {
         ms = std::stol(argv[i + 1]);
+      } else if (flag == "--vehicle-id") {
+        vehicle_id = argv[i + 1];
       } else {
         throw helix::dds::DdsError("unknown option " + flag);
       }
@@ -82,6 +107,9 @@ int main(int argc, char** argv) {
     }
     if (mode == "read-trajectory") {
       return read_trajectory(points, ms);
+    }
+    if (mode == "read-plan") {
+      return read_plan(vehicle_id, ms);
     }
     throw helix::dds::DdsError("unknown mode " + mode);
   } catch (const std::exception& e) {

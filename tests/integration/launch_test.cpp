@@ -120,7 +120,7 @@ TEST(Launch, AKilledServiceEndsTheLaunchNamingItAndLeavesNothing) {
       << out;
   // Its last log lines, from its log in the run folder.
   EXPECT_NE(out.find("last lines of " + run + "/logs/smoother.log:\n"), std::string::npos) << out;
-  EXPECT_NE(out.find("request 1 for 'lynx-1': accepted"), std::string::npos) << out;
+  EXPECT_NE(out.find("for 'lynx-1': accepted"), std::string::npos) << out;
   EXPECT_NE(out.find("stopped library-server: exited with status 0"), std::string::npos) << out;
   expect_nothing_left(
       launched_pids(out));  // the hold job's shell and its background sleep included

@@ -1,5 +1,6 @@
-// helix_path_client: publishes one PathRequest and waits for the PlannedTrajectory that
-// answers it (same vehicle, same request id), then prints what came back:
+// helix_path_client: publishes one PathRequest and waits for the PlanReply that answers it
+// (same requester, same request id) and, when accepted, its PlannedTrajectory; prints what came
+// back:
 //   path_client --vehicle-id V --request-id N --waypoints "n,e,d;n,e,d;..." --speeds "s1,s2"
 //               [--initial-speed V0] [--final-speed Vn]
 //               [--mode compatibilized|instant|cosine] [--timeout-ms T]
@@ -9,6 +10,11 @@
 // divided by the sample period and the segment speed (about 1 when the samples are continuous);
 // H is the time planned in hover trims; D and L to 17 digits. Exit 0 when an answer arrived, 3 on
 // timeout.
+//   ... --repeat K [--distinct-vehicles 1]
+// sends K requests, MAX_OUTSTANDING_REQUESTS at a time, the next one on each reply (ids N ...
+// N+K-1; vehicles V-1 ... V-K when distinct) and prints
+// "replies R accepted A rejected J" and "first_rejection REASON" once every reply came (or the
+// timeout passed: exit 3).
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -49,6 +55,8 @@ int main(int argc, char** argv) {
     double final_speed = -1.0;
     unsigned request_id = 1;
     long timeout_ms = 20000;
+    unsigned repeat = 1;
+    bool distinct_vehicles = false;
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string flag = argv[i];
       const std::string value = argv[i + 1];
@@ -70,6 +78,10 @@ int main(int argc, char** argv) {
         mission = value;
       } else if (flag == "--timeout-ms") {
         timeout_ms = std::stol(value);
+      } else if (flag == "--repeat") {
+        repeat = static_cast<unsigned>(std::stoul(value));
+      } else if (flag == "--distinct-vehicles") {
+        distinct_vehicles = value == "1";
       } else {
         throw std::invalid_argument("unknown option " + flag);
       }
@@ -108,25 +120,65 @@ int main(int argc, char** argv) {
     o.qos_file = helix::dds::resolve_qos_file("");
     o.name = "helix_path_client";
     helix::dds::Participant participant(o);
+    helix::dds::Reader<helix::PlanReplyPubSubType> replies(participant, helix::TOPIC_PLAN_REPLY);
     helix::dds::Reader<helix::PlannedTrajectoryPubSubType> plans(participant,
                                                                  helix::TOPIC_PLANNED_TRAJECTORY);
     helix::dds::Writer<helix::PathRequestPubSubType> requests(participant,
                                                               helix::TOPIC_PATH_REQUEST);
-    if (!requests.wait_for_matched(1, std::chrono::milliseconds(timeout_ms))) {
+    if (!requests.wait_for_matched(1, std::chrono::milliseconds(timeout_ms)) ||
+        !replies.wait_for_matched(1, std::chrono::milliseconds(timeout_ms))) {
       std::cout << "no helix-smoother matched" << std::endl;
       return 3;
     }
-    requests.write(request);
+    unsigned sent = 0;
+    const auto send = [&] {
+      request.request_id(request_id + sent);
+      if (distinct_vehicles) request.vehicle_id(vehicle + "-" + std::to_string(sent + 1));
+      requests.write(request);
+      ++sent;
+    };
+    // The contract's window: at most MAX_OUTSTANDING_REQUESTS without a reply.
+    while (sent < repeat && sent < helix::MAX_OUTSTANDING_REQUESTS) send();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    const auto ours = [&](const auto& answer) {
+      return answer.requester().to_string() == "helix_path_client" &&
+             answer.request_id() >= request_id && answer.request_id() < request_id + repeat;
+    };
+    helix::PlanReply reply;
+    if (repeat > 1) {
+      std::vector<bool> seen(repeat, false);
+      unsigned count = 0, accepted = 0;
+      std::string first_rejection;
+      while (count < repeat && std::chrono::steady_clock::now() < deadline) {
+        if (!replies.take(reply, std::chrono::milliseconds(100)) || !ours(reply) ||
+            seen[reply.request_id() - request_id]) {
+          continue;
+        }
+        seen[reply.request_id() - request_id] = true;
+        ++count;
+        if (sent < repeat) send();
+        if (reply.status() == helix::PLAN_STATUS_ACCEPTED) {
+          ++accepted;
+        } else if (first_rejection.empty()) {
+          first_rejection = reply.reason();
+        }
+      }
+      std::cout << "replies " << count << " accepted " << accepted << " rejected "
+                << count - accepted << "\nfirst_rejection " << first_rejection << std::endl;
+      return count == repeat ? 0 : 3;
+    }
     helix::PlannedTrajectory plan;
     while (std::chrono::steady_clock::now() < deadline) {
-      if (!plans.take(plan, std::chrono::milliseconds(100)) || plan.request_id() != request_id ||
-          plan.vehicle_id().to_string() != vehicle) {
-        continue;
-      }
-      if (plan.status() == helix::PLAN_STATUS_REJECTED) {
-        std::cout << "status REJECTED reason " << plan.reason() << std::endl;
+      if (!replies.take(reply, std::chrono::milliseconds(100)) || !ours(reply)) continue;
+      if (reply.status() == helix::PLAN_STATUS_REJECTED) {
+        std::cout << "status REJECTED reason " << reply.reason() << std::endl;
         return 0;
+      }
+      break;
+    }
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (!plans.take(plan, std::chrono::milliseconds(100)) || !ours(plan)) {
+        continue;
       }
       double max_step = 0.0;
       for (std::size_t i = 1; i < plan.samples().size(); ++i) {

@@ -106,7 +106,7 @@ class Record : public ::testing::Test {
 TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   const std::string file = path("run.helixrec");
   Process recorder({kHelix, "record", "--out", file}, isolated_dds_env(kDomain));
-  ASSERT_TRUE(recorder.wait_for_output("recording 16 topics to", 30s)) << recorder.output();
+  ASSERT_TRUE(recorder.wait_for_output("recording 17 topics to", 30s)) << recorder.output();
   const int steps = 200;  // 4 s at 50 Hz, default configuration (turbulence, sensors)
   Process sim({kSim, "--mode", "lockstep", "--duration", std::to_string(steps * 0.02), "--run-id",
                "record-test"},

@@ -32,8 +32,6 @@ helix::PlannedTrajectory sample_trajectory(std::size_t goal_samples) {
   plan.start_stamp().nanosec(5);
   plan.library_id("lynx-default");
   plan.library_revision(7);
-  plan.status(helix::PLAN_STATUS_ACCEPTED);
-  plan.reason("accepted: reference mission, 3 way-points smoothed");
   plan.strategy(helix::SMOOTHING_STRATEGY_MIN_DEVIATION);
   plan.planning_mode(helix::PLANNING_MODE_COSINE_INTERPOLATION);
   plan.cosine_support(4.48);

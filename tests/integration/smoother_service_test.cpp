@@ -1,11 +1,15 @@
 // helix-smoother over real DDS, fed by helix-library-server: a path request published by a
 // separate process comes back as a planned trajectory; a bad request comes back rejected with
 // its reason; a mission file sent as a request plans exactly as `helix plan` plans the file.
+// Every request is answered (more vehicles than MAX_VEHICLES, 200 requests sent 16 at a time), and
+// a vehicle's durable plan is only ever an accepted one.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "executables.hpp"
 #include "process.hpp"
@@ -119,6 +123,92 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
   EXPECT_EQ(smoother.wait(20s), 0) << smoother.output();
   EXPECT_EQ(server.wait(20s), 0) << server.output();
   std::filesystem::remove_all(dir);
+}
+
+// A smoother planning on the kinematic library served by helix-library-server, on `domain`.
+struct KinematicSmoother {
+  explicit KinematicSmoother(int domain)
+      : dir(std::filesystem::temp_directory_path() /
+            ("helix-smoother-test-" + std::to_string(getpid()) + "-" + std::to_string(domain))) {
+    std::filesystem::create_directories(dir);
+    const std::string library = (dir / "kinematic.helixlib").string();
+    Process make({kHelix, "library", "kinematic", "--out", library}, isolated_dds_env(domain));
+    EXPECT_EQ(make.wait(60s), 0) << make.output();
+    smoother.emplace(std::vector<std::string>{kSmoother}, isolated_dds_env(domain));
+    server.emplace(std::vector<std::string>{kLibraryServer, "--library", library, "--vehicle",
+                                            kSource + "/libcore/vehicle/data/lynx.yaml"},
+                   isolated_dds_env(domain));
+    ready = smoother->wait_for_output("using library", 30s);
+  }
+  ~KinematicSmoother() {
+    smoother->terminate();
+    server->terminate();
+    EXPECT_EQ(smoother->wait(20s), 0) << smoother->output();
+    EXPECT_EQ(server->wait(20s), 0) << server->output();
+    std::filesystem::remove_all(dir);
+  }
+  std::filesystem::path dir;
+  std::optional<Process> smoother;
+  std::optional<Process> server;
+  bool ready = false;
+};
+
+const std::string kShortPath = "0,0,0;500,0,0";
+
+// Defect: the eleventh vehicle's plan failed to write (Fast DDS's default of 10 instances) and
+// the smoother exited. Now MAX_VEHICLES vehicles hold a plan, the next ones are answered REJECTED
+// naming the limit, and the smoother keeps serving.
+TEST(SmootherService, MoreVehiclesThanItsLimitAreAnsweredNotFatal) {
+  constexpr int kDomain = 127;
+  KinematicSmoother rig(kDomain);
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  Process many({kPathClient, "--request-id", "1", "--waypoints", kShortPath, "--speeds", "20",
+                "--repeat", "70", "--distinct-vehicles", "1", "--timeout-ms", "60000"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(many.wait(90s), 0) << many.output() << rig.smoother->output();
+  EXPECT_NE(many.output().find("replies 70 accepted 64 rejected 6"), std::string::npos)
+      << many.output();
+  EXPECT_NE(many.output().find("holds the plans of 64 vehicles"), std::string::npos)
+      << many.output();
+  // Still serving: a vehicle that has a plan gets a new one; the 64th's plan is durable.
+  Process again({kPathClient, "--vehicle-id", "lynx-1-3", "--request-id", "100", "--waypoints",
+                 kShortPath, "--speeds", "20"},
+                isolated_dds_env(kDomain));
+  EXPECT_EQ(again.wait(30s), 0) << again.output();
+  EXPECT_NE(again.output().find("status ACCEPTED"), std::string::npos) << again.output();
+  Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx-1-64", "--timeout-ms", "10000"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_NE(late.output().find("plan of lynx-1-64: request 64 of helix_path_client"),
+            std::string::npos)
+      << late.output();
+}
+
+// Defects: a rejected request replaced the vehicle's accepted plan for late joiners, and quick
+// successive requests overwrote each other's answers. Now 200 requests, sent in the contract's
+// window of 16 outstanding, get 200 replies, the vehicle's durable plan is the last accepted one,
+// and a rejection leaves it.
+TEST(SmootherService, EveryRequestIsAnsweredAndARejectionKeepsThePlan) {
+  constexpr int kDomain = 128;
+  KinematicSmoother rig(kDomain);
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  Process burst({kPathClient, "--request-id", "1", "--waypoints", kShortPath, "--speeds", "20",
+                 "--repeat", "200", "--timeout-ms", "60000"},
+                isolated_dds_env(kDomain));
+  EXPECT_EQ(burst.wait(90s), 0) << burst.output() << rig.smoother->output();
+  EXPECT_NE(burst.output().find("replies 200 accepted 200 rejected 0"), std::string::npos)
+      << burst.output();
+  Process rejected(
+      {kPathClient, "--request-id", "500", "--waypoints", kShortPath, "--speeds", "27"},
+      isolated_dds_env(kDomain));
+  EXPECT_EQ(rejected.wait(30s), 0) << rejected.output();
+  EXPECT_NE(rejected.output().find("status REJECTED"), std::string::npos) << rejected.output();
+  Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx-1", "--timeout-ms", "10000"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_NE(late.output().find("plan of lynx-1: request 200 of helix_path_client"),
+            std::string::npos)
+      << late.output();
 }
 
 TEST(SmootherService, RejectsRequestsBeforeAnyLibrary) {

@@ -20,7 +20,7 @@ constexpr auto kCommand = TopicClass::kCommand;
 constexpr auto kReply = TopicClass::kReply;
 constexpr auto kHealth = TopicClass::kHealth;
 
-const std::array<TopicInfo, 16> kCatalog{{
+const std::array<TopicInfo, 17> kCatalog{{
     {helix::TOPIC_MOTION_LIBRARY, "helix::MotionLibrary", kDurable, "library_id",
      "helix-library-server", "helix-smoother, helix-controller"},
     {helix::TOPIC_PRIMITIVE_REQUEST, "helix::PrimitiveRequest", kCommand, "library_id",
@@ -31,6 +31,7 @@ const std::array<TopicInfo, 16> kCatalog{{
      "helix-smoother"},
     {helix::TOPIC_PLANNED_TRAJECTORY, "helix::PlannedTrajectory", kDurable, "vehicle_id",
      "helix-smoother", "helix-controller, any subscriber"},
+    {helix::TOPIC_PLAN_REPLY, "helix::PlanReply", kReply, "", "helix-smoother", "requester"},
     {helix::TOPIC_VEHICLE_STATE, "helix::VehicleState", kStream, "vehicle_id", "helix-sim (truth)",
      "logging, tests"},
     {helix::TOPIC_IMU, "helix::ImuSample", kStream, "vehicle_id", "helix-sim | bridge",

@@ -92,6 +92,7 @@ constexpr TypeEntry kTypes[] = {
     {"helix::PrimitiveReply", make_tap<helix::PrimitiveReplyPubSubType>},
     {"helix::PathRequest", make_tap<helix::PathRequestPubSubType>},
     {"helix::PlannedTrajectory", make_tap<helix::PlannedTrajectoryPubSubType>},
+    {"helix::PlanReply", make_tap<helix::PlanReplyPubSubType>},
     {"helix::VehicleState", make_tap<helix::VehicleStatePubSubType>},
     {"helix::ImuSample", make_tap<helix::ImuSamplePubSubType>},
     {"helix::GnssSample", make_tap<helix::GnssSamplePubSubType>},

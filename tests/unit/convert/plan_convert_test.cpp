@@ -2,7 +2,7 @@
 // and goal sample field against the smoother's own, the request echoed, and the trajectory's
 // invariants checked on the IDL alone (primitives contiguous in time and space, the last exit at
 // W_n, max_load_factor the maximum of the samples' load factors); the actions of the three
-// planning modes; rejections with their reasons.
+// planning modes; the replies, rejections with their reasons.
 #include "plan_convert.hpp"
 
 #include <gtest/gtest.h>
@@ -55,8 +55,9 @@ void plan(Planned& p, const sm::MissionFile& m) {
   p.request = request_of(m);
   const MissionRequest asked = mission_from_idl(p.request);
   ASSERT_TRUE(asked.ok()) << asked.reason;
-  p.smoother.plan(asked.mission.mission(), asked.mission.options);
-  p.plan = plan_to_idl(p.request, p.smoother, kinematic(), 0.125, to_idl_time(99.5));
+  if (p.smoother.plan(asked.mission.mission(), asked.mission.options).ok()) {
+    p.plan = plan_to_idl(p.request, p.smoother, kinematic(), 0.125, to_idl_time(99.5));
+  }
 }
 
 TEST(PlanConvert, EveryFieldComesFromTheSmoothersResult) {
@@ -64,7 +65,7 @@ TEST(PlanConvert, EveryFieldComesFromTheSmoothersResult) {
   plan(p, mission("reference.yaml"));
   const sm::Smoother& s = p.smoother;
   const helix::PlannedTrajectory& out = p.plan;
-  ASSERT_EQ(out.status(), helix::PLAN_STATUS_ACCEPTED) << out.reason();
+  ASSERT_TRUE(s.status().ok()) << s.status().reason.data();
   EXPECT_EQ(out.schema_version(), helix::SCHEMA_VERSION);
   EXPECT_EQ(out.vehicle_id().to_string(), "lynx-1");
   EXPECT_EQ(out.requester().to_string(), "plan_convert_test");
@@ -138,7 +139,6 @@ TEST(PlanConvert, EveryFieldComesFromTheSmoothersResult) {
 
 // What a tracker may rely on, checked on the IDL alone.
 void check_trajectory(const helix::PlannedTrajectory& out) {
-  ASSERT_EQ(out.status(), helix::PLAN_STATUS_ACCEPTED) << out.reason();
   const auto& prims = out.primitives();
   ASSERT_FALSE(prims.empty());
   for (std::size_t k = 0; k + 1 < prims.size(); ++k) {
@@ -191,30 +191,46 @@ TEST(PlanConvert, TheActionsOfTheThreeModes) {
   EXPECT_EQ(reversed.plan.decisions()[1].action(), helix::SMOOTHING_ACTION_TURN_REVERSED);
 }
 
-TEST(PlanConvert, RejectionsCarryTheReason) {
+// A failed plan is never converted to a trajectory; its reply carries the smoother's reason. An
+// accepted plan's reply summarises exactly the published trajectory.
+TEST(PlanConvert, RepliesCarryTheReasonOrThePlansSummary) {
   sm::MissionFile m = mission("reference.yaml");
   m.speeds[1] = 27.0;  // no such trim
   Planned p;
   plan(p, m);
-  EXPECT_EQ(p.plan.status(), helix::PLAN_STATUS_REJECTED);
-  EXPECT_EQ(p.plan.reason(), std::string(p.smoother.status().reason.data()));
-  EXPECT_NE(p.plan.reason().find("27"), std::string::npos) << p.plan.reason();
-  EXPECT_EQ(p.plan.library_id().to_string(), "kinematic");
-  EXPECT_EQ(p.plan.library_revision(), 17u);
-  EXPECT_TRUE(p.plan.primitives().empty());
-  EXPECT_TRUE(p.plan.samples().empty());
+  ASSERT_FALSE(p.smoother.status().ok());
+  EXPECT_THROW(plan_to_idl(p.request, p.smoother, kinematic(), 0.1, to_idl_time(1.0)),
+               std::invalid_argument);
+  const helix::PlanReply no =
+      rejected_reply(p.request, p.smoother.status().reason.data(), 0.25, to_idl_time(5.0));
+  EXPECT_EQ(no.schema_version(), helix::SCHEMA_VERSION);
+  EXPECT_EQ(no.status(), helix::PLAN_STATUS_REJECTED);
+  EXPECT_NE(no.reason().find("27"), std::string::npos) << no.reason();
+  EXPECT_EQ(no.request_id(), 31u);
+  EXPECT_EQ(no.requester().to_string(), "plan_convert_test");
+  EXPECT_EQ(no.vehicle_id().to_string(), "lynx-1");
+  EXPECT_EQ(from_idl_time(no.stamp()), 5.0);
+  EXPECT_EQ(no.compute_time(), 0.25);
+  EXPECT_EQ(no.sample_count(), 0u);
 
-  const helix::PlannedTrajectory never =
-      rejection(p.request, "no motion library received yet", to_idl_time(5.0));
-  EXPECT_EQ(never.status(), helix::PLAN_STATUS_REJECTED);
-  EXPECT_EQ(never.reason(), "no motion library received yet");
-  EXPECT_EQ(never.request_id(), 31u);
-  EXPECT_EQ(never.vehicle_id().to_string(), "lynx-1");
-  EXPECT_EQ(from_idl_time(never.stamp()), 5.0);
+  Planned ok;
+  plan(ok, mission("reference.yaml"));
+  const helix::PlanReply yes = accepted_reply(ok.plan, to_idl_time(7.0));
+  EXPECT_EQ(yes.status(), helix::PLAN_STATUS_ACCEPTED);
+  EXPECT_TRUE(yes.reason().empty());
+  EXPECT_EQ(yes.request_id(), 31u);
+  EXPECT_EQ(yes.requester().to_string(), "plan_convert_test");
+  EXPECT_EQ(yes.library_id().to_string(), "kinematic");
+  EXPECT_EQ(yes.library_revision(), 17u);
+  EXPECT_EQ(yes.total_duration(), ok.smoother.total_time());
+  EXPECT_EQ(yes.max_load_factor(), ok.smoother.max_load_factor());
+  EXPECT_EQ(yes.compute_time(), 0.125);
+  EXPECT_EQ(yes.sample_count(), ok.smoother.samples().size());
+  EXPECT_EQ(yes.primitive_count(), ok.smoother.primitives().size());
 }
 
 // The plan the controller tracks, back from the IDL: every sample and primitive equal to the
-// smoother's own, the primitives resolved in the library; refused when not ACCEPTED, of another
+// smoother's own, the primitives resolved in the library; refused when of another schema or
 // library revision, or naming a primitive or index the library / plan lacks.
 TEST(PlanConvert, TheTrackedPlanComesBackBitForBit) {
   Planned p;
@@ -262,8 +278,8 @@ TEST(PlanConvert, TheTrackedPlanComesBackBitForBit) {
   bad.primitives()[0].primitive_id(999999);
   refused(bad, kinematic(), "999999");
   bad = p.plan;
-  bad.status(helix::PLAN_STATUS_REJECTED);
-  refused(bad, kinematic(), "not ACCEPTED");
+  bad.schema_version(helix::SCHEMA_VERSION - 1);
+  refused(bad, kinematic(), "schema_version " + std::to_string(helix::SCHEMA_VERSION - 1));
 }
 
 }  // namespace

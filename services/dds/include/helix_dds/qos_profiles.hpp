@@ -12,7 +12,7 @@ enum class TopicClass {
   kDurable,  // motion library, planned trajectories: RELIABLE + TRANSIENT_LOCAL, keep last
   kStream,   // high-rate streams (state, sensors, commands at 50 Hz+): their own deadline
   kCommand,  // requests: RELIABLE, volatile, keep all
-  kReply,    // replies: RELIABLE, TRANSIENT_LOCAL keep last 32 (a late-matching requester
+  kReply,    // replies: RELIABLE, TRANSIENT_LOCAL keep last 64 (a late-matching requester
              // still gets its answer)
   kHealth,   // heartbeats: RELIABLE, TRANSIENT_LOCAL keep last 1, deadline, liveliness
 };
