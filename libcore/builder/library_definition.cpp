@@ -34,13 +34,7 @@ TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& 
     f.fail(at + ".speed", "missing");
   }
   spec.condition.speed = f.number(node["speed"], at + ".speed");
-  if (spec.condition.speed < 0.0) {
-    f.fail(at + ".speed", "must be >= 0 m/s");
-  }
   f.optional(node, at, "climb_rate", &spec.condition.climb_rate);
-  if (std::abs(spec.condition.climb_rate) > spec.condition.speed && spec.condition.speed > 0.0) {
-    f.fail(at + ".climb_rate", "|climb_rate| must not exceed speed");
-  }
   f.optional(node, at, "altitude", &spec.condition.altitude);
   if (node["turn_rate"]) {
     const auto text = node["turn_rate"].as<std::string>();
@@ -51,6 +45,9 @@ TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& 
     } else {
       spec.condition.turn_rate = f.number(node["turn_rate"], at + ".turn_rate");
     }
+  }
+  if (const std::string problem = vehicle::condition_problem(spec.condition); !problem.empty()) {
+    f.fail(at, problem);
   }
   return spec;
 }
@@ -122,6 +119,12 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
     auto spec = parse_trim(f, root["trims"][i], where);
     if (!names.insert(spec.name).second) {
       f.fail(where + ".name", "duplicate trim '" + spec.name + "'");
+    }
+    for (const TrimSpec& earlier : def.trims) {
+      if (earlier.condition == spec.condition && earlier.fastest_turn == spec.fastest_turn) {
+        f.fail(where + " (" + spec.name + ")",
+               "the same flight condition as trim '" + earlier.name + "': one trim per condition");
+      }
     }
     def.trims.push_back(spec);
   }

@@ -63,16 +63,15 @@ EditOutcome check_add_trim(const library::MotionLibrary& lib, const std::string&
   if (name.size() > 64) {
     return outcome(Status::kRejected, library::kNoId, "trim name longer than 64 characters");
   }
-  for (const double v : {c.speed, c.climb_rate, c.turn_rate, c.sideslip, c.altitude}) {
-    if (!std::isfinite(v)) {
-      return outcome(Status::kRejected, library::kNoId, "flight condition has a non-finite value");
+  if (const std::string problem = vehicle::condition_problem(c); !problem.empty()) {
+    return outcome(Status::kRejected, library::kNoId, "flight condition: " + problem);
+  }
+  for (const library::Trim& t : lib.trims) {
+    if (t.condition == c) {
+      return outcome(
+          Status::kAlreadyPresent, t.id,
+          "trim " + std::to_string(t.id) + " '" + t.name + "' has this flight condition");
     }
-  }
-  if (c.speed < 0.0) {
-    return outcome(Status::kRejected, library::kNoId, "speed must be >= 0 m/s");
-  }
-  if (c.speed > 0.0 && std::abs(c.climb_rate) > c.speed) {
-    return outcome(Status::kRejected, library::kNoId, "|climb_rate| must not exceed the speed");
   }
   return outcome(Status::kDone, library::kNoId, "");
 }

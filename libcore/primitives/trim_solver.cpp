@@ -254,10 +254,9 @@ TrimSolution finish(const vehicle::VehicleParams& params, const TrimRequest& req
 }
 
 bool valid_request(const TrimRequest& r, std::string* why) {
-  const vehicle::FlightCondition& c = r.condition;
-  if (!(c.speed >= 0.0) || !(std::abs(c.climb_rate) <= c.speed + 1e-12) ||
-      !std::isfinite(c.turn_rate) || !std::isfinite(c.altitude) || !std::isfinite(c.sideslip)) {
-    *why = "invalid flight condition: needs finite values and speed >= |climb rate|";
+  const std::string problem = vehicle::condition_problem(r.condition);
+  if (!problem.empty()) {
+    *why = "invalid flight condition: " + problem;
     return false;
   }
   return true;

@@ -3,6 +3,8 @@
 #include <unistd.h>
 #include <chrono>
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "commands.hpp"
 #include "helix_dds/cli_options.hpp"
@@ -60,6 +62,32 @@ void run_fetch(const RemoteOptions& o) {
                  std::to_string(participant.domain_id()));
 }
 
+// Waits until the library `id` is served, or until every matched server's library arrived
+// without it: then no server would answer the request (servers answer only for their own
+// library), and the error lists what is served.
+void expect_served(hd::Participant& participant, const std::string& id,
+                   std::chrono::steady_clock::time_point deadline, double timeout) {
+  hd::Reader<helix::MotionLibraryPubSubType> served(participant, helix::TOPIC_MOTION_LIBRARY);
+  std::set<std::string> seen;
+  helix::MotionLibrary sample;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (served.take(sample, std::chrono::milliseconds(100))) {
+      if (sample.library_id().to_string() == id) return;
+      seen.insert(sample.library_id().to_string());
+    }
+    const int servers = served.alive_writers();
+    if (servers > 0 && seen.size() >= static_cast<std::size_t>(servers)) {
+      std::string list;
+      for (const auto& s : seen) list += (list.empty() ? "'" : ", '") + s + "'";
+      throw CliError("no helix-library-server serves library '" + id + "' on domain " +
+                     std::to_string(participant.domain_id()) + " (served: " + list + ")");
+    }
+  }
+  throw CliError("no helix-library-server serving '" + id + "' on domain " +
+                 std::to_string(participant.domain_id()) + " within " + std::to_string(timeout) +
+                 " s");
+}
+
 const char* status_name(helix::PrimitiveReplyStatus s) {
   switch (s) {
     case helix::PRIMITIVE_REPLY_STATUS_IN_PROGRESS:
@@ -82,6 +110,8 @@ void run_request(const RemoteOptions& o, helix::PrimitiveRequestKind kind) {
     throw CliError("--library-id is required");
   }
   hd::Participant participant(hd::participant_options(o.dds, "helix-library-request"));
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  expect_served(participant, o.library_id, deadline, o.timeout);
   hd::Reader<helix::PrimitiveReplyPubSubType> replies(participant, helix::TOPIC_PRIMITIVE_REPLY);
   hd::Writer<helix::PrimitiveRequestPubSubType> requests(participant,
                                                          helix::TOPIC_PRIMITIVE_REQUEST);
@@ -107,7 +137,6 @@ void run_request(const RemoteOptions& o, helix::PrimitiveRequestKind kind) {
   r.n_max(o.n_max);
   r.primitive_id(o.primitive_id);
   requests.write(r);
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
   helix::PrimitiveReply reply;
   while (std::chrono::steady_clock::now() < deadline) {
     if (!replies.take(reply, std::chrono::milliseconds(100)) ||

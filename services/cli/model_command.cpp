@@ -43,17 +43,11 @@ v::VehicleParams load(const ModelOptions& o) {
 }
 
 v::FlightCondition condition_of(const ModelOptions& o) {
-  for (double x : {o.speed, o.climb_rate, o.turn_rate, o.altitude}) {
-    if (!std::isfinite(x)) throw CliError("flight condition values must be finite");
+  const v::FlightCondition c{o.speed, o.climb_rate, o.turn_rate, o.altitude, 0.0};
+  if (const std::string problem = v::condition_problem(c); !problem.empty()) {
+    throw CliError("flight condition (--speed, --climb-rate, --turn-rate, --altitude): " + problem);
   }
-  if (o.speed < 0.0) throw CliError("--speed must not be negative");
-  if (std::abs(o.climb_rate) > o.speed) {
-    throw CliError("--climb-rate must not exceed --speed in magnitude (speed is |v|)");
-  }
-  if (o.altitude < -500.0 || o.altitude > 11000.0) {
-    throw CliError("--altitude must lie in the ISA troposphere, -500..11000 m");
-  }
-  return v::FlightCondition{o.speed, o.climb_rate, o.turn_rate, o.altitude, 0.0};
+  return c;
 }
 
 // A trim that was solved (feasible, or outside the envelope: then printed with the limits it

@@ -3,12 +3,14 @@
 // maneuvers asked for on TOPIC_PRIMITIVE_REQUEST are solved on a worker thread, so solving
 // never blocks publishing or heartbeats; each outcome is answered on TOPIC_PRIMITIVE_REPLY.
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "builder/library_definition.hpp"
@@ -124,6 +126,27 @@ class LibraryServer {
     reply_writer_.write(out);
   }
 
+  // n_max and duration_guess: a number, or <= 0 for the default (a NaN is not a default).
+  static hb::EditOutcome maneuver_options_problem(const helix::PrimitiveRequest& r) {
+    const auto refused = [](const std::string& what) {
+      return hb::EditOutcome{Status::kRejected, helix::library::kNoId, what};
+    };
+    const auto num = [](double v) {
+      std::ostringstream out;
+      out << v;
+      return out.str();
+    };
+    if (std::isnan(r.n_max()) || std::isinf(r.n_max()) || (r.n_max() > 0.0 && r.n_max() <= 1.0)) {
+      return refused("n_max " + num(r.n_max()) +
+                     ": must be a load factor > 1, or <= 0 for the library's");
+    }
+    if (!std::isfinite(r.duration_guess())) {
+      return refused("duration_guess " + num(r.duration_guess()) +
+                     ": must be finite (s), or <= 0 for the server's");
+    }
+    return hb::EditOutcome{Status::kDone, helix::library::kNoId, ""};
+  }
+
   // Validates on the main thread; solving goes to the worker, edits are applied at once.
   void accept(const helix::PrimitiveRequest& r) {
     if (r.schema_version() != helix::SCHEMA_VERSION) {
@@ -142,7 +165,10 @@ class LibraryServer {
                                    helix::convert::from_idl(r.condition()));
         break;
       case helix::PRIMITIVE_REQUEST_KIND_ADD_MANEUVER:
-        check = hb::check_add_maneuver(library_, r.from_trim_id(), r.to_trim_id());
+        check = maneuver_options_problem(r);
+        if (check.status == Status::kDone) {
+          check = hb::check_add_maneuver(library_, r.from_trim_id(), r.to_trim_id());
+        }
         break;
       case helix::PRIMITIVE_REQUEST_KIND_REMOVE_TRIM:
         apply_now(r, hb::remove_trim(library_, r.primitive_id()));

@@ -95,6 +95,35 @@ TEST_F(LibraryServer, ServesGrowsAndRefuses) {
   EXPECT_NE(out.find("REJECTED"), std::string::npos) << out;
   EXPECT_NE(out.find("arrival trim 99 is not in the library"), std::string::npos) << out;
 
+  // Defects: an unknown library got no answer (the client waited its whole timeout), a NaN
+  // n_max became the library's 1.5, the same condition twice became two trims.
+  const auto started = std::chrono::steady_clock::now();
+  out = run({"library", "request", "add-trim", "--library-id", "no-such-library", "--speed", "25",
+             "--timeout", "60"},
+            kDomain, &status);
+  EXPECT_NE(status, 0) << out;
+  EXPECT_NE(out.find("no helix-library-server serves library 'no-such-library' on domain 120 "
+                     "(served: 'test-trims')"),
+            std::string::npos)
+      << out;
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 30s) << "waited for the timeout";
+  out = run({"library", "request", "add-maneuver", "--library-id", "test-trims", "--from", "1",
+             "--to", "2", "--n-max", "nan"},
+            kDomain, &status);
+  EXPECT_NE(status, 0) << out;
+  EXPECT_NE(out.find("REJECTED"), std::string::npos) << out;
+  EXPECT_NE(out.find("n_max nan: must be a load factor > 1"), std::string::npos) << out;
+  out = run({"library", "request", "add-trim", "--library-id", "test-trims", "--speed", "25",
+             "--name", "cruise_25"},
+            kDomain, &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("ALREADY_PRESENT: primitive 4, library revision 2"), std::string::npos) << out;
+  out = run({"library", "request", "add-trim", "--library-id", "test-trims", "--speed", "25",
+             "--altitude", "20000"},
+            kDomain, &status);
+  EXPECT_NE(status, 0) << out;
+  EXPECT_NE(out.find("altitude 20000 m: outside -500..11000 m"), std::string::npos) << out;
+
   server.terminate();
   EXPECT_EQ(server.wait(20s), 0) << server.output();
 }

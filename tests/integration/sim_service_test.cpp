@@ -157,6 +157,9 @@ TEST_F(SimService, BadConfigurationIsRefusedWithItsReason) {
   const std::vector<Case> cases = {
       {{"--config", bad}, "enabeld"},
       {{"--speed", "200"}, "initial trim refused: trim not converged"},
+      // Was a trim clamped out of its limits, exit 0; and "needs speed >= |climb rate|".
+      {{"--altitude", "20000"}, "altitude 20000 m: outside -500..11000 m"},
+      {{"--speed", "nan"}, "speed nan m/s: must be a finite number >= 0"},
       {{"--domain", "300"}, "300"},
       {{"--config", path("missing.yaml")}, "missing.yaml"},
   };

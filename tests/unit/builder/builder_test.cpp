@@ -70,11 +70,20 @@ TEST(Definition, ErrorsNameTheField) {
                 .find("trims[1].name: duplicate trim 'a'"),
             std::string::npos);
   EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10, climb_rate: 12}]\n")
-                .find("trims[0] (a).climb_rate"),
+                .find("trims[0] (a): climb_rate 12 m/s: exceeds speed 10 m/s"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10, altitude: 20000}]\n")
+                .find("trims[0] (a): altitude 20000 m: outside -500..11000 m"),
+            std::string::npos)
+      << error_of(head + "trims: [{name: a, speed: 10, altitude: 20000}]\n");
+  // Two names for one flight condition would be two trims of one state.
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}, {name: b, speed: 10.0}]\n")
+                .find("trims[1] (b): the same flight condition as trim 'a'"),
             std::string::npos);
   EXPECT_NE(error_of(head + "trims: [{name: a, speed: fast}]\n").find("expected a number"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "trims: [{name: a, speed: -1}]\n").find("must be >= 0"),
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: -1}]\n")
+                .find("speed -1 m/s: must be a finite number >= 0"),
             std::string::npos);
   EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}]\nmaneuver_rules: [loops]\n")
                 .find("unknown rule 'loops'"),
@@ -198,6 +207,7 @@ TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
 
   helix::primitives::TrimSolution nan_power = level;
   nan_power.trim.power_required = std::numeric_limits<double>::quiet_NaN();
+  nan_power.trim.condition.speed = 25.0;  // another condition: not the trim already there
   expect_refused(hb::add_trim(lib, nan_power, "broken"),
                  "the solved trim would make the library invalid: trims[1] (id 2 \"broken\"): "
                  "power_required is nan");
@@ -216,6 +226,31 @@ TEST(Edit, RefusesPrimitivesThatWouldMakeTheLibraryUnsound) {
   EXPECT_EQ(hb::add_maneuver(lib, hold).status, Status::kDone);
   EXPECT_EQ(lib.revision, before.revision + 1);
   EXPECT_EQ(lib.maneuvers.size(), 1u);
+}
+
+// The same condition under another name is the trim already there, not a second one; a
+// condition outside the model's envelope is refused naming the field, before any solve.
+TEST(Edit, ATrimConditionIsAddedOnce) {
+  using Status = hb::EditOutcome::Status;
+  helix::library::MotionLibrary lib;
+  helix::primitives::TrimSolution level;
+  level.status = helix::primitives::TrimStatus::kFeasible;
+  level.trim.condition.speed = 20.0;
+  level.trim.v_body = helix::library::Vec3d(20.0, 0.0, 0.0);
+  ASSERT_EQ(hb::add_trim(lib, level, "level_20").status, Status::kDone);
+  const auto again = hb::check_add_trim(lib, "cruise", level.trim.condition);
+  EXPECT_EQ(again.status, Status::kAlreadyPresent);
+  EXPECT_EQ(again.primitive_id, lib.trims[0].id);
+  EXPECT_NE(again.reason.find("'level_20' has this flight condition"), std::string::npos)
+      << again.reason;
+  EXPECT_EQ(hb::add_trim(lib, level, "cruise").status, Status::kAlreadyPresent);
+  EXPECT_EQ(lib.trims.size(), 1u);
+
+  helix::vehicle::FlightCondition high = level.trim.condition;
+  high.altitude = 20000.0;
+  const auto refused = hb::check_add_trim(lib, "", high);
+  EXPECT_EQ(refused.status, Status::kRejected);
+  EXPECT_NE(refused.reason.find("altitude 20000 m"), std::string::npos) << refused.reason;
 }
 
 }  // namespace
