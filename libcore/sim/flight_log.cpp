@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "kinematics/euler.hpp"
@@ -50,7 +51,18 @@ Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint6
   return truth;
 }
 
-FlightLogWriter::FlightLogWriter(const std::string& path) : path_(path), out_(path) {
+namespace {
+std::ofstream open_log(const std::string& path, bool overwrite) {
+  std::error_code ec;
+  if (!overwrite && std::filesystem::exists(path, ec)) {
+    throw FlightLogError("flight log '" + path + "': already exists, not overwritten");
+  }
+  return std::ofstream(path);
+}
+}  // namespace
+
+FlightLogWriter::FlightLogWriter(const std::string& path, bool overwrite)
+    : path_(path), out_(open_log(path, overwrite)) {
   if (!out_) {
     throw FlightLogError("flight log '" + path + "': cannot open for writing");
   }
@@ -86,18 +98,34 @@ void FlightLogWriter::write(const FlightLogRow& r) {
   }
 }
 
-std::vector<FlightLogRow> read_flight_log(const std::string& path) {
+FlightLog read_flight_log(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw FlightLogError("flight log '" + path + "': not a regular file");
+  }
+  if (!ec && std::filesystem::is_regular_file(status) &&
+      std::filesystem::file_size(path, ec) > kMaxFlightLogBytes && !ec) {
+    throw FlightLogError("flight log '" + path + "': larger than " +
+                         std::to_string(kMaxFlightLogBytes >> 20) + " MiB");
+  }
   std::ifstream in(path);
   if (!in) {
     throw FlightLogError("flight log '" + path + "': cannot open");
   }
-  std::vector<FlightLogRow> rows;
+  FlightLog log;
+  std::vector<FlightLogRow>& rows = log.rows;
   std::string line;
   int number = 0;
   bool header = false;
   while (std::getline(in, line)) {
     ++number;
     const std::string where = "flight log '" + path + "' line " + std::to_string(number) + ": ";
+    if (in.eof() && header) {
+      log.dropped = "line " + std::to_string(number) + " (" + std::to_string(line.size()) +
+                    " bytes without an end of line: a partial last row)";
+      break;
+    }
     if (!line.empty() && line.back() == '\r') {
       line.pop_back();
     }
@@ -147,9 +175,10 @@ std::vector<FlightLogRow> read_flight_log(const std::string& path) {
     throw FlightLogError("flight log '" + path + "': no header line");
   }
   if (rows.empty()) {
-    throw FlightLogError("flight log '" + path + "': no rows");
+    throw FlightLogError("flight log '" + path + "': no rows" +
+                         (log.dropped.empty() ? "" : ", " + log.dropped + " dropped"));
   }
-  return rows;
+  return log;
 }
 
 }  // namespace helix::sim

@@ -2,6 +2,7 @@
 // header kFlightLogHeader (docs/sim-service.md); SI, radians, NED.
 #pragma once
 
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -35,18 +36,31 @@ FlightLogRow to_log_row(const Truth& truth);
 Truth to_truth(const FlightLogRow& row, const FlightLogRow* previous, std::uint64_t step,
                double gravity);
 
+// Writes the header, then one row per write(); every row ends with a newline, so a log cut by
+// kill -9 has at most one partial line, its last. An existing file is kept (FlightLogError
+// "already exists") unless `overwrite`.
 class FlightLogWriter {
  public:
-  explicit FlightLogWriter(const std::string& path);  // throws FlightLogError
-  void write(const FlightLogRow& row);                // throws FlightLogError
+  explicit FlightLogWriter(const std::string& path, bool overwrite = false);  // FlightLogError
+  void write(const FlightLogRow& row);                                        // FlightLogError
 
  private:
   std::string path_;
   std::ofstream out_;
 };
 
+// The largest log read (checked before reading): about 4 h at 50 Hz, 110 MB of rows in memory.
+inline constexpr std::uintmax_t kMaxFlightLogBytes = 256u << 20;
+
+struct FlightLog {
+  std::vector<FlightLogRow> rows;  // every complete row
+  std::string dropped;             // what was left out (a partial last line), or empty
+};
+
 // Reads a whole log; errors name the file and line (header, field count, non-numbers, non-finite
-// values, time not increasing).
-std::vector<FlightLogRow> read_flight_log(const std::string& path);
+// values, time not increasing), or the file (not a regular file, larger than
+// kMaxFlightLogBytes). A last line without its newline is the row a writer killed mid-write left:
+// it is dropped and said so in `dropped`, never parsed (a cut number can still parse).
+FlightLog read_flight_log(const std::string& path);
 
 }  // namespace helix::sim

@@ -43,6 +43,7 @@ struct Options : hd::VehicleServiceOptions {
   double lockstep_timeout = 10.0;
   std::string run_id;
   std::string record;
+  bool force = false;  // --record may replace an existing file
 };
 
 std::string default_run_id(const std::string& vehicle_id) {
@@ -76,7 +77,7 @@ class SimService {
         clock_writer_(participant_, helix::TOPIC_SIM_CLOCK),
         command_reader_(participant_, helix::TOPIC_ACTUATOR_COMMAND) {
     if (!options.record.empty()) {
-      recorder_.emplace(options.record);
+      recorder_.emplace(options.record, options.force);
     }
   }
 
@@ -175,13 +176,14 @@ class SimService {
         clock_writer_.write(last_clock_);
         resend += std::chrono::milliseconds(500);
       }
-      if (command_reader_.take(c, std::chrono::milliseconds(100))) {
-        if (accept(c) && c.sim_step() == k) {
-          return c;
-        }
-      } else if (hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
+      // Shutdown is checked on every pass, a stream of other samples included: <= 100 ms.
+      if (hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
         stopping_ = true;
         return std::nullopt;
+      }
+      if (command_reader_.take(c, std::chrono::milliseconds(100)) && accept(c) &&
+          c.sim_step() == k) {
+        return c;
       }
     }
     return std::nullopt;
@@ -281,7 +283,9 @@ void declare_options(CLI::App& app, Options& options) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--run-id", options.run_id, "SimClock run id (default: <vehicle-id>-<UTC time>)");
-  app.add_option("--record", options.record, "Write the truth of every step to this flight log");
+  app.add_option("--record", options.record,
+                 "Write the truth of every step to this flight log (a new file)");
+  app.add_flag("--force", options.force, "--record: replace the file if it exists");
 }
 
 int run(Options& options) {

@@ -118,8 +118,12 @@ void declare_options(CLI::App& app, Options& options) {
 }
 
 int run(Options& options) {
-  auto rows = helix::sim::read_flight_log(options.log);
-  Replay replay(options, std::move(rows));
+  auto log = helix::sim::read_flight_log(options.log);
+  if (!log.dropped.empty()) {
+    std::cerr << "helix-replay: " << options.log << ": " << log.rows.size()
+              << " complete rows played, dropped " << log.dropped << std::endl;
+  }
+  Replay replay(options, std::move(log.rows));
   return replay.run();
 }
 

@@ -217,6 +217,23 @@ TEST_F(SimService, LockStepStopsOnSigtermBeforeItsLoopMatched) {
       << sim.output();
 }
 
+// SIGTERM while the lock-step sim waits for a step's command (its controller gone after 20
+// steps) stops it within a second, not at its 60 s lock-step timeout (domain 185).
+TEST_F(SimService, LockStepStopsOnSigtermWhileWaitingForACommand) {
+  Process sim({kSim, "--mode", "lockstep", "--duration", "10", "--lockstep-timeout", "60"},
+              isolated_dds_env(185));
+  // The driver answers 20 steps, then gives up on the sim's end (1 s without progress) and exits.
+  Process driver({kSimDriver, "drive", "--steps", "20", "--timeout", "1"}, isolated_dds_env(185));
+  driver.wait(60s);
+  ASSERT_NE(driver.output().find("answered 20 steps"), std::string::npos)
+      << driver.output() << sim.output();
+  const auto asked = std::chrono::steady_clock::now();
+  sim.terminate();
+  EXPECT_EQ(sim.wait(10s), 0) << sim.output();
+  EXPECT_LT(std::chrono::steady_clock::now() - asked, 1s) << sim.output();
+  EXPECT_NE(sim.output().find("finished at step 20"), std::string::npos) << sim.output();
+}
+
 // Commands for another vehicle or of another schema version are ignored: the lock-step sim
 // never gets its step-0 command and gives up.
 TEST_F(SimService, LockStepIgnoresOtherVehiclesAndSchemaVersions) {

@@ -121,7 +121,7 @@ TEST(FlightLog, WrittenRowsReadBackExactly) {
     FlightLogWriter writer(path);
     for (const FlightLogRow& r : rows) writer.write(r);
   }
-  const std::vector<FlightLogRow> back = read_flight_log(path);
+  const std::vector<FlightLogRow> back = read_flight_log(path).rows;
   ASSERT_EQ(back.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(back[i].t, rows[i].t);
@@ -163,6 +163,62 @@ TEST(FlightLog, ErrorsNameTheLine) {
                    "line 2: field 10 'nan'");
   expect_log_error(header + row + row, "line 3: t must increase");
   expect_log_error(header, "no rows");
+  expect_log_error(header + "0,1,2", "no rows, line 2 (5 bytes without an end of line");
+  // A device never ends: refused before reading.
+  EXPECT_THROW(
+      {
+        try {
+          read_flight_log("/dev/zero");
+        } catch (const FlightLogError& e) {
+          EXPECT_NE(std::string(e.what()).find("'/dev/zero': not a regular file"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      FlightLogError);
+}
+
+// Defect: a log cut by kill -9 (its last row partial) was refused whole. Now the complete rows
+// play and the partial one is named; a cut that still parses as numbers is dropped as well.
+TEST(FlightLog, APartialLastRowIsDroppedAndNamed) {
+  const std::string path = temp_path("cut.csv");
+  const std::string row = "0,1,2,3,4,5,6,0.1,0.2,0.3,0.01,0.02,0.03,0,0,0.2,0.1\n";
+  const std::string next = "0.02,1,2,3,4,5,6,0.1,0.2,0.3,0.01,0.02,0.03,0,0,0.2,0.1";
+  for (const std::size_t cut : {std::size_t{7}, next.size() - 2}) {  // mid-row; mid-last-number
+    std::ofstream(path) << kFlightLogHeader << '\n' << row << next.substr(0, cut);
+    const FlightLog log = read_flight_log(path);
+    EXPECT_EQ(log.rows.size(), 1u);
+    EXPECT_EQ(log.rows[0].t, 0.0);
+    EXPECT_NE(log.dropped.find("line 3 (" + std::to_string(cut) + " bytes without an end of line"),
+              std::string::npos)
+        << log.dropped;
+  }
+  std::ofstream(path) << kFlightLogHeader << '\n' << row;
+  EXPECT_TRUE(read_flight_log(path).dropped.empty());
+  std::filesystem::remove(path);
+}
+
+// Defect: --record overwrote an existing log without a word.
+TEST(FlightLog, AnExistingLogIsNotOverwrittenUnlessAsked) {
+  const std::string path = temp_path("kept.csv");
+  std::ofstream(path) << "earlier flight\n";
+  try {
+    FlightLogWriter writer(path);
+    ADD_FAILURE() << "opened an existing log for writing";
+  } catch (const FlightLogError& e) {
+    EXPECT_NE(std::string(e.what()).find("already exists, not overwritten"), std::string::npos)
+        << e.what();
+  }
+  std::ifstream kept(path);
+  std::string first;
+  std::getline(kept, first);
+  EXPECT_EQ(first, "earlier flight");
+  { FlightLogWriter replaced(path, true); }
+  std::ifstream fresh(path);
+  std::getline(fresh, first);
+  EXPECT_EQ(first, kFlightLogHeader);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
