@@ -4,4 +4,4 @@ add_library(helix_library STATIC motion_library.cpp validation.cpp library_codec
                                  library_file.cpp)
 target_include_directories(helix_library PUBLIC ${PROJECT_SOURCE_DIR}/libcore)
 target_link_libraries(helix_library PUBLIC helix_vehicle helix_kinematics Eigen3::Eigen
-                                    PRIVATE helix_warnings)
+                                    PRIVATE helix_config helix_warnings)

@@ -11,8 +11,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <vector>
+
+#include "config/atomic_file.hpp"
 
 namespace helix::library {
 namespace {
@@ -27,53 +28,10 @@ std::string errno_text(int error) { return std::strerror(error); }
 
 void save_library(const MotionLibrary& library, const std::string& path) {
   const std::vector<std::uint8_t> bytes = encode_library(library, path);
-
-  std::string temp = path + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    fail(path, "cannot create a temporary file in its folder: " + errno_text(errno));
-  }
-  const auto abandon = [&](const std::string& step) {
-    const int error = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    fail(path, "cannot write (" + step + "): " + errno_text(error) + "; the file is unchanged");
-  };
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) {
-      continue;
-    }
-    if (n <= 0) {
-      abandon("write");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fchmod(fd, 0644) != 0) {
-    abandon("chmod");
-  }
-  if (::fsync(fd) != 0) {
-    abandon("fsync");
-  }
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    fail(path, "cannot write (close): " + errno_text(error) + "; the file is unchanged");
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    fail(path, "cannot write (rename): " + errno_text(error) + "; the file is unchanged");
-  }
-  std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (folder.empty()) {
-    folder = ".";
-  }
-  const int dir_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd >= 0) {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
+  try {
+    config::write_file_atomically(path, bytes);
+  } catch (const config::FileError& e) {
+    throw LibraryFileError(e.what());
   }
 }
 

@@ -2,13 +2,17 @@
 // the motion library from helix-library-server (durable topic: the current revision arrives
 // whenever the server runs), answers every PathRequest with a PlanReply (ACCEPTED, or REJECTED
 // with the reason), publishes each accepted plan as the vehicle's PlannedTrajectory (durable,
-// keyed by vehicle, at most MAX_VEHICLES vehicles) and publishes its heartbeat.
+// keyed by vehicle, at most MAX_VEHICLES vehicles) and publishes its heartbeat. With
+// --plan-store, accepted plans are also stored on disk and republished at start, so a restart
+// (kill -9 included) does not lose the plan a vehicle flies.
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
+#include "config/atomic_file.hpp"
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/health_reporter.hpp"
@@ -19,6 +23,7 @@
 #include "library_convert.hpp"
 #include "mission_convert.hpp"
 #include "plan_convert.hpp"
+#include "plan_store.hpp"
 #include "planningPubSubTypes.h"
 
 namespace {
@@ -29,6 +34,7 @@ namespace hc = helix::convert;
 struct Options {
   hd::DdsCliOptions dds;
   std::string library_id;  // empty: the first library received
+  std::string plan_store;  // folder of the stored plans; empty: none
   helix::smoother::Capacities capacities;
 };
 
@@ -41,9 +47,12 @@ class SmootherService {
         library_reader_(participant_, helix::TOPIC_MOTION_LIBRARY),
         request_reader_(participant_, helix::TOPIC_PATH_REQUEST),
         plan_writer_(participant_, helix::TOPIC_PLANNED_TRAJECTORY),
-        reply_writer_(participant_, helix::TOPIC_PLAN_REPLY) {}
+        reply_writer_(participant_, helix::TOPIC_PLAN_REPLY) {
+    if (!options.plan_store.empty()) store_.emplace(options.plan_store);
+  }
 
   int run() {
+    if (store_) republish();
     health_.set_state(helix::HEALTH_STATE_DEGRADED, "waiting for a motion library");
     std::cout << "helix-smoother on domain " << participant_.domain_id()
               << ": waiting for a motion library" << std::endl;
@@ -109,6 +118,27 @@ class SmootherService {
               << reply.sample_count() << " samples" << std::endl;
   }
 
+  // The stored plans, again the vehicles' durable samples (before any request is answered).
+  void republish() {
+    std::vector<std::string> problems;
+    std::size_t count = 0;
+    for (const auto& plan : store_->load(problems)) {
+      if (vehicles_.size() >= helix::MAX_VEHICLES) {
+        problems.push_back(store_->path_of(plan.vehicle_id().to_string()) +
+                           ": beyond MAX_VEHICLES stored plans, not republished");
+        continue;
+      }
+      plan_writer_.write(plan);
+      vehicles_.insert(plan.vehicle_id().to_string());
+      ++count;
+    }
+    for (const auto& problem : problems) {
+      std::cerr << "helix-smoother: plan store: " << problem << std::endl;
+    }
+    std::cout << "republished " << count << " stored plan" << (count == 1 ? "" : "s") << " from "
+              << store_->folder() << std::endl;
+  }
+
   // The accepted plan as the vehicle's durable sample, unless that would exceed the vehicles
   // the writer holds (a full history is an answered rejection, not an exit).
   helix::PlanReply publish(const helix::PathRequest& request, double compute_time) {
@@ -129,6 +159,15 @@ class SmootherService {
                                 compute_time, hd::wall_clock_now());
     }
     vehicles_.insert(vehicle);
+    if (store_) {
+      try {
+        store_->save(plan);
+      } catch (const helix::config::FileError& error) {
+        // Published, so flown; only a restart would lose it: said on health, not refused.
+        health_.set_state(helix::HEALTH_STATE_DEGRADED, std::string("plan store: ") + error.what());
+        std::cerr << "helix-smoother: plan store: " << error.what() << std::endl;
+      }
+    }
     return hc::accepted_reply(plan, hd::wall_clock_now());
   }
 
@@ -140,6 +179,7 @@ class SmootherService {
   hd::Writer<helix::PlannedTrajectoryPubSubType> plan_writer_;
   hd::Writer<helix::PlanReplyPubSubType> reply_writer_;
   std::set<std::string> vehicles_;  // those with a plan in plan_writer_'s history
+  std::optional<helix::smoother_service::PlanStore> store_;
   std::unique_ptr<helix::library::MotionLibrary> library_;
   std::unique_ptr<helix::smoother::Smoother> smoother_;
 };
@@ -147,6 +187,8 @@ class SmootherService {
 void declare_options(CLI::App& app, Options& options) {
   hd::add_dds_options(app, options.dds);
   app.add_option("--library-id", options.library_id, "Library to plan with (default: any)");
+  app.add_option("--plan-store", options.plan_store,
+                 "Folder where accepted plans are kept and republished from at start");
   app.add_option("--max-waypoints", options.capacities.max_waypoints, "Capacity: way-points");
   app.add_option("--max-samples", options.capacities.max_samples, "Capacity: goal samples");
 }

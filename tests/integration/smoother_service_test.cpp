@@ -5,6 +5,7 @@
 // a vehicle's durable plan is only ever an accepted one.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -127,14 +128,16 @@ TEST(SmootherService, PlansRequestsAndRejectsBadOnes) {
 
 // A smoother planning on the kinematic library served by helix-library-server, on `domain`.
 struct KinematicSmoother {
-  explicit KinematicSmoother(int domain)
+  explicit KinematicSmoother(int domain, const std::vector<std::string>& smoother_args = {})
       : dir(std::filesystem::temp_directory_path() /
             ("helix-smoother-test-" + std::to_string(getpid()) + "-" + std::to_string(domain))) {
     std::filesystem::create_directories(dir);
     const std::string library = (dir / "kinematic.helixlib").string();
     Process make({kHelix, "library", "kinematic", "--out", library}, isolated_dds_env(domain));
     EXPECT_EQ(make.wait(60s), 0) << make.output();
-    smoother.emplace(std::vector<std::string>{kSmoother}, isolated_dds_env(domain));
+    std::vector<std::string> argv{kSmoother};
+    argv.insert(argv.end(), smoother_args.begin(), smoother_args.end());
+    smoother.emplace(argv, isolated_dds_env(domain));
     server.emplace(std::vector<std::string>{kLibraryServer, "--library", library, "--vehicle",
                                             kSource + "/libcore/vehicle/data/lynx.yaml"},
                    isolated_dds_env(domain));
@@ -209,6 +212,45 @@ TEST(SmootherService, EveryRequestIsAnsweredAndARejectionKeepsThePlan) {
   EXPECT_NE(late.output().find("plan of lynx-1: request 200 of helix_path_client"),
             std::string::npos)
       << late.output();
+}
+
+// Defect: TRANSIENT_LOCAL dies with its writer, so after a smoother restart a late subscriber
+// got no plan at all. With --plan-store the accepted plan is kept on disk and republished: kill
+// -9, restart, and a late joiner gets the last accepted plan; without a store it gets none.
+TEST(SmootherService, AStoredPlanOutlivesAKill9) {
+  constexpr int kDomain = 186;
+  const auto store =
+      std::filesystem::temp_directory_path() / ("helix-plan-store-" + std::to_string(getpid()));
+  std::filesystem::remove_all(store);
+  KinematicSmoother rig(kDomain, {"--plan-store", store.string()});
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  ASSERT_NE(rig.smoother->output().find("republished 0 stored plans"), std::string::npos)
+      << rig.smoother->output();
+  Process plan({kPathClient, "--vehicle-id", "lynx/7", "--request-id", "7", "--waypoints",
+                kShortPath, "--speeds", "20"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(plan.wait(30s), 0) << plan.output();
+  ASSERT_NE(plan.output().find("status ACCEPTED"), std::string::npos) << plan.output();
+  EXPECT_TRUE(std::filesystem::exists(store / "lynx%2F7.plan"));
+
+  rig.smoother->signal(SIGKILL);
+  rig.smoother->wait(10s);
+  Process gone({kDdsProbe, "read-plan", "--vehicle-id", "lynx/7", "--timeout-ms", "3000"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(gone.wait(20s), 3) << "the plan outlived its writer without a store?\n"
+                               << gone.output();
+
+  rig.smoother.emplace(std::vector<std::string>{kSmoother, "--plan-store", store.string()},
+                       isolated_dds_env(kDomain));
+  ASSERT_TRUE(rig.smoother->wait_for_output("republished 1 stored plan from", 30s))
+      << rig.smoother->output();
+  Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx/7", "--timeout-ms", "10000"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_NE(late.output().find("plan of lynx/7: request 7 of helix_path_client, 1251 samples"),
+            std::string::npos)
+      << late.output();
+  std::filesystem::remove_all(store);
 }
 
 TEST(SmootherService, RejectsRequestsBeforeAnyLibrary) {
