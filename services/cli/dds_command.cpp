@@ -1,12 +1,15 @@
 // `helix dds ping`: a loopback check of the DDS set-up (profiles, domain, transport):
 // heartbeats written and read back through the middleware, with their latency.
-// `helix dds monitor`: prints the heartbeats of every service on the domain.
+// `helix dds monitor`: prints the heartbeats of every service on the domain, and LOST for a
+// service silent for kLostAfter (its 1 Hz heartbeat missed twice and a half).
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "commands.hpp"
@@ -95,30 +98,66 @@ const char* state_name(helix::HealthState s) {
   return "?";
 }
 
+// A service whose heartbeat (1 Hz) has not come for this long is reported LOST: detected 1.5 to
+// 2.5 s after it died, whatever its DDS participant lease (5 s) says.
+constexpr std::chrono::milliseconds kLostAfter{2500};
+
+void print_health(const helix::Health& health, bool json) {
+  if (json) {
+    std::cout << nlohmann::json{{"service", health.service()},
+                                {"host", health.host()},
+                                {"pid", health.pid()},
+                                {"state", state_name(health.state())},
+                                {"last_error", health.last_error()},
+                                {"sequence_number", health.sequence_number()}}
+                     .dump()
+              << std::endl;
+  } else {
+    std::cout << health.service() << " on " << health.host() << " pid " << health.pid() << ": "
+              << state_name(health.state()) << " #" << health.sequence_number()
+              << (health.last_error().empty() ? "" : " (" + health.last_error() + ")") << std::endl;
+  }
+}
+
+void print_lost(const std::string& service, double silent_s, bool json) {
+  if (json) {
+    std::cout
+        << nlohmann::json{{"service", service}, {"state", "LOST"}, {"silent_s", silent_s}}.dump()
+        << std::endl;
+  } else {
+    std::ostringstream s;
+    s.precision(2);
+    s << std::fixed << silent_s;
+    std::cout << service << ": LOST (no heartbeat for " << s.str() << " s)" << std::endl;
+  }
+}
+
 void run_monitor(const DdsOptions& o) {
+  using Clock = std::chrono::steady_clock;
   helix::dds::block_shutdown_signals();
   helix::dds::Participant participant(helix::dds::participant_options(o.dds, "helix-dds-monitor"));
   helix::dds::Reader<helix::HealthPubSubType> reader(participant, std::string(helix::TOPIC_HEALTH),
                                                      o.reader_profile);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<long>(o.duration * 1000.0));
+  const auto deadline =
+      Clock::now() + std::chrono::milliseconds(static_cast<long>(o.duration * 1000.0));
+  struct Seen {
+    Clock::time_point last;
+    bool stopping = false;
+    bool lost = false;
+  };
+  std::map<std::string, Seen> seen;
   helix::Health health;
-  while (std::chrono::steady_clock::now() < deadline &&
-         !helix::dds::wait_for_shutdown(std::chrono::milliseconds(0))) {
+  while (Clock::now() < deadline && !helix::dds::wait_for_shutdown(std::chrono::milliseconds(0))) {
     if (reader.take(health, std::chrono::milliseconds(100))) {
-      if (o.json) {
-        std::cout << nlohmann::json{{"service", health.service()},
-                                    {"host", health.host()},
-                                    {"pid", health.pid()},
-                                    {"state", state_name(health.state())},
-                                    {"last_error", health.last_error()},
-                                    {"sequence_number", health.sequence_number()}}
-                         .dump()
-                  << '\n';
-      } else {
-        std::cout << health.service() << " on " << health.host() << " pid " << health.pid() << ": "
-                  << state_name(health.state()) << " #" << health.sequence_number()
-                  << (health.last_error().empty() ? "" : " (" + health.last_error() + ")") << '\n';
+      print_health(health, o.json);
+      seen[health.service().to_string()] = {Clock::now(),
+                                            health.state() == helix::HEALTH_STATE_STOPPING, false};
+    }
+    const auto now = Clock::now();
+    for (auto& [service, s] : seen) {
+      if (!s.lost && !s.stopping && now - s.last > kLostAfter) {
+        s.lost = true;
+        print_lost(service, std::chrono::duration<double>(now - s.last).count(), o.json);
       }
     }
   }

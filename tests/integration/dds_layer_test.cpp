@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -65,6 +66,34 @@ TEST(DdsLayer, MonitorShutsDownCleanlyOnSigterm) {
   monitor.terminate();
   EXPECT_EQ(monitor.wait(10s), 0) << monitor.output();
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+}
+
+// Defect: the monitor never said a service was gone. A service killed with kill -9 is reported
+// LOST once its heartbeat is 2.5 s late: 1.5 to 2.5 s after the kill (domain 187). One that stops
+// in order (its last beat STOPPING) is not.
+TEST(DdsLayer, MonitorReportsAKilledServiceLost) {
+  const auto env = isolated_dds_env(187);
+  Process monitor({kHelix, "dds", "monitor", "--duration", "60"}, env);
+  Process killed({kSmoother}, env);
+  Process stopped({kSim, "--mode", "realtime", "--vehicle-id", "calm"}, env);
+  ASSERT_TRUE(monitor.wait_for_output("helix-smoother on ", 30s)) << monitor.output();
+  ASSERT_TRUE(monitor.wait_for_output("helix-sim/calm on ", 30s)) << monitor.output();
+  std::this_thread::sleep_for(1200ms);  // a beat or two more of each
+  stopped.terminate();
+  EXPECT_EQ(stopped.wait(10s), 0) << stopped.output();
+  const auto kill_time = std::chrono::steady_clock::now();
+  killed.signal(SIGKILL);
+  ASSERT_TRUE(monitor.wait_for_output("helix-smoother: LOST (no heartbeat for", 10s))
+      << monitor.output();
+  const auto detected = std::chrono::steady_clock::now() - kill_time;
+  std::printf("LOST reported %.2f s after kill -9\n",
+              std::chrono::duration<double>(detected).count());
+  EXPECT_GT(detected, 1200ms) << monitor.output();
+  EXPECT_LT(detected, 3500ms) << monitor.output();
+  std::this_thread::sleep_for(1s);
+  EXPECT_EQ(monitor.output().find("helix-sim/calm: LOST"), std::string::npos) << monitor.output();
+  monitor.terminate();
+  EXPECT_EQ(monitor.wait(10s), 0) << monitor.output();
 }
 
 struct BadInput {
