@@ -124,6 +124,7 @@ class SimService {
         while (command_reader_.take(c)) {
           if (accept(c)) {
             command = applied(c, command);
+            last_command_ = Clock::now();
           }
         }
       }
@@ -218,7 +219,19 @@ class SimService {
   // Health (hc::health_of); a changed reason is sent at most once a second (the beat itself
   // runs at 1 Hz).
   void report(const helix::sim::StepOutput& out) {
-    const hc::SimHealth health = hc::health_of(out);
+    hc::SimHealth health = hc::health_of(out);
+    // Real time: the command stream's deadline (the stream QoS's 200 ms) missed after commands
+    // came is the lost controller; the failsafe is to hold the last controls, said on health.
+    if (!lock_step_ && last_command_ && health.state == helix::HEALTH_STATE_OK) {
+      const double silent = std::chrono::duration<double>(Clock::now() - *last_command_).count();
+      if (silent > kCommandStreamTimeout) {
+        std::ostringstream reason;
+        reason.precision(2);
+        reason << std::fixed << "command stream lost: no ActuatorCommand for " << silent
+               << " s, holding the last controls";
+        health = {helix::HEALTH_STATE_DEGRADED, reason.str()};
+      }
+    }
     if (health_.update(health.state, health.reason) && !health.reason.empty()) {
       std::cerr << "helix-sim: " << health.reason << std::endl;
     }
@@ -246,6 +259,8 @@ class SimService {
   std::unique_ptr<helix::sim::Simulator> sim_;
   hd::Participant participant_;
   hd::HealthReporter health_;
+  std::optional<Clock::time_point> last_command_;  // real time: when a command was last accepted
+  static constexpr double kCommandStreamTimeout = 0.2;  // s, the stream QoS's deadline
   helix::services::VehicleWriters vehicle_;
   hd::Writer<helix::SimClockPubSubType> clock_writer_;
   helix::SimClock last_clock_;  // the last step published

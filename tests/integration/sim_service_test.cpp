@@ -272,13 +272,18 @@ TEST_F(SimService, RealTimeKeepsTheWallClock) {
 
 // Real time: one command, then silence: the sim holds it (zero-order hold); the actuators
 // (default lag 0.05 s, rate limit 0.5 rad/s, one step delay) settle on it.
-TEST_F(SimService, RealTimeHoldsTheLastCommand) {
+// One command, then none: the sim holds it (the driver checks the actuators settle on it) and,
+// once the command stream's 200 ms deadline passes, says the stream is lost (its failsafe: hold
+// the last controls) on health and stderr, at the first step after the deadline.
+TEST_F(SimService, RealTimeHoldsTheLastCommandAndReportsTheLostStream) {
   Process driver({kSimDriver, "hold", "--timeout", "30"}, isolated_dds_env(139));
   ASSERT_TRUE(driver.wait_for_output("driver ready", 20s)) << driver.output();
   Process sim({kSim, "--config", ideal_, "--duration", "2"}, isolated_dds_env(139));
   EXPECT_EQ(sim.wait(30s), 0) << sim.output();
   EXPECT_EQ(driver.wait(30s), 0) << driver.output();
   std::printf("%s", driver.output().c_str());
+  EXPECT_NE(sim.output().find("command stream lost: no ActuatorCommand for 0.2"), std::string::npos)
+      << sim.output();
 }
 
 // Real time: runs on the wall clock until SIGTERM, exits 0.
