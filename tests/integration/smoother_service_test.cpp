@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "executables.hpp"
@@ -251,6 +252,36 @@ TEST(SmootherService, AStoredPlanOutlivesAKill9) {
             std::string::npos)
       << late.output();
   std::filesystem::remove_all(store);
+}
+
+// kill -9 of helix-library-server: the smoother keeps its library and plans on; the server
+// restarted from its file republishes the same revision, not a new one (domain 188).
+TEST(SmootherService, KeepsItsLibraryWhenTheServerDiesAndGetsTheSameRevisionBack) {
+  constexpr int kDomain = 188;
+  KinematicSmoother rig(kDomain);
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  ASSERT_NE(rig.smoother->output().find("using library 'kinematic' revision 1"), std::string::npos)
+      << rig.smoother->output();
+  rig.server->signal(SIGKILL);
+  rig.server->wait(10s);
+  Process plan({kPathClient, "--request-id", "3", "--waypoints", kShortPath, "--speeds", "20"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(plan.wait(30s), 0) << plan.output();
+  EXPECT_NE(plan.output().find("status ACCEPTED"), std::string::npos) << plan.output();
+  rig.server.emplace(std::vector<std::string>{kLibraryServer, "--library",
+                                              (rig.dir / "kinematic.helixlib").string(),
+                                              "--vehicle",
+                                              kSource + "/libcore/vehicle/data/lynx.yaml"},
+                     isolated_dds_env(kDomain));
+  ASSERT_TRUE(rig.server->wait_for_output("serving 'kinematic' revision 1 ", 30s))
+      << rig.server->output();
+  std::this_thread::sleep_for(1s);  // the smoother takes the republished sample
+  EXPECT_EQ(rig.smoother->output().find("revision 2"), std::string::npos)
+      << rig.smoother->output();
+  Process again({kPathClient, "--request-id", "4", "--waypoints", kShortPath, "--speeds", "20"},
+                isolated_dds_env(kDomain));
+  EXPECT_EQ(again.wait(30s), 0) << again.output();
+  EXPECT_NE(again.output().find("status ACCEPTED"), std::string::npos) << again.output();
 }
 
 TEST(SmootherService, RejectsRequestsBeforeAnyLibrary) {
