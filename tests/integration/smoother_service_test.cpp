@@ -268,16 +268,15 @@ TEST(SmootherService, KeepsItsLibraryWhenTheServerDiesAndGetsTheSameRevisionBack
                isolated_dds_env(kDomain));
   EXPECT_EQ(plan.wait(30s), 0) << plan.output();
   EXPECT_NE(plan.output().find("status ACCEPTED"), std::string::npos) << plan.output();
-  rig.server.emplace(std::vector<std::string>{kLibraryServer, "--library",
-                                              (rig.dir / "kinematic.helixlib").string(),
-                                              "--vehicle",
-                                              kSource + "/libcore/vehicle/data/lynx.yaml"},
-                     isolated_dds_env(kDomain));
+  rig.server.emplace(
+      std::vector<std::string>{kLibraryServer, "--library",
+                               (rig.dir / "kinematic.helixlib").string(), "--vehicle",
+                               kSource + "/libcore/vehicle/data/lynx.yaml"},
+      isolated_dds_env(kDomain));
   ASSERT_TRUE(rig.server->wait_for_output("serving 'kinematic' revision 1 ", 30s))
       << rig.server->output();
   std::this_thread::sleep_for(1s);  // the smoother takes the republished sample
-  EXPECT_EQ(rig.smoother->output().find("revision 2"), std::string::npos)
-      << rig.smoother->output();
+  EXPECT_EQ(rig.smoother->output().find("revision 2"), std::string::npos) << rig.smoother->output();
   Process again({kPathClient, "--request-id", "4", "--waypoints", kShortPath, "--speeds", "20"},
                 isolated_dds_env(kDomain));
   EXPECT_EQ(again.wait(30s), 0) << again.output();
