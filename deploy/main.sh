@@ -19,6 +19,7 @@ HELIX="$BUILD/services/cli/helix"
 OUT="$BUILD/main"
 export SKIP_DEFAULT_XML_FILE=1
 mkdir -p "$OUT"
+fastdds shm clean >/dev/null 2>&1 || true   # segments killed participants left (none in use)
 
 echo "== 1. The topic contract"
 "$HELIX" topics

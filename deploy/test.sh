@@ -12,8 +12,14 @@ BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
 export SKIP_DEFAULT_XML_FILE=1
 export ROS_DISCOVERY_SERVER=
 
+# Shared-memory segments a killed participant left (Fast DDS leaves them after kill -9, and the
+# suite kills on purpose): removed before and after the suite; segments in use are kept.
+shm_clean() { fastdds shm clean >/dev/null 2>&1 || true; }
+
 suite() {
+  shm_clean
   ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600
+  shm_clean
 }
 
 # Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
