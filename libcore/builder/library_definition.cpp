@@ -25,10 +25,10 @@ void check_keys(const Fields& f, const YAML::Node& node, config::Keys allowed,
 TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& where) {
   check_keys(f, node, {"name", "speed", "climb_rate", "turn_rate", "altitude"}, where);
   TrimSpec spec;
-  if (!node["name"] || node["name"].as<std::string>().empty()) {
+  if (!node["name"] || f.text(node["name"], where + ".name").empty()) {
     f.fail(where + ".name", "missing");
   }
-  spec.name = node["name"].as<std::string>();
+  spec.name = f.text(node["name"], where + ".name");
   const std::string at = where + " (" + spec.name + ")";
   if (!node["speed"]) {
     f.fail(at + ".speed", "missing");
@@ -37,7 +37,7 @@ TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& 
   f.optional(node, at, "climb_rate", &spec.condition.climb_rate);
   f.optional(node, at, "altitude", &spec.condition.altitude);
   if (node["turn_rate"]) {
-    const auto text = node["turn_rate"].as<std::string>();
+    const auto text = node["turn_rate"].IsScalar() ? node["turn_rate"].Scalar() : std::string();
     if (text == "fastest_right") {
       spec.fastest_turn = FastestTurn::kRight;
     } else if (text == "fastest_left") {
@@ -84,17 +84,17 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
        "zero_lateral_change", "trims", "maneuver_rules", "maneuvers"},
       "");
   LibraryDefinition def;
-  if (!root["library_id"] || root["library_id"].as<std::string>().empty()) {
+  if (!root["library_id"] || f.text(root["library_id"], "library_id").empty()) {
     f.fail("library_id", "missing");
   }
-  def.library_id = root["library_id"].as<std::string>();
+  def.library_id = f.text(root["library_id"], "library_id");
   if (def.library_id.size() > 64) {
     f.fail("library_id", "longer than 64 characters");
   }
   if (!root["vehicle"]) {
     f.fail("vehicle", "missing (path of the vehicle data file)");
   }
-  std::filesystem::path vehicle = root["vehicle"].as<std::string>();
+  std::filesystem::path vehicle = f.text(root["vehicle"], "vehicle");
   if (vehicle.is_relative()) {
     vehicle = std::filesystem::path(base_dir) / vehicle;
   }
@@ -130,8 +130,8 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
   }
   if (const auto rules = root["maneuver_rules"]) {
     for (std::size_t i = 0; i < rules.size(); ++i) {
-      def.rules.push_back(
-          parse_rule(f, rules[i].as<std::string>(), Fields::at("maneuver_rules", i)));
+      def.rules.push_back(parse_rule(f, f.text(rules[i], Fields::at("maneuver_rules", i)),
+                                     Fields::at("maneuver_rules", i)));
     }
   }
   if (const auto list = root["maneuvers"]) {
@@ -139,8 +139,8 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
       const std::string where = Fields::at("maneuvers", i);
       check_keys(f, list[i], {"from", "to"}, where);
       ManeuverSpec m;
-      m.from = list[i]["from"].as<std::string>("");
-      m.to = list[i]["to"].as<std::string>("");
+      m.from = list[i]["from"] ? f.text(list[i]["from"], where + ".from") : "";
+      m.to = list[i]["to"] ? f.text(list[i]["to"], where + ".to") : "";
       for (const auto* end : {&m.from, &m.to}) {
         if (names.count(*end) == 0) {
           f.fail(where, "unknown trim '" + *end + "'");

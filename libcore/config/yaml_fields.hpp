@@ -105,6 +105,15 @@ class YamlFields {
     return value;
   }
 
+  // A text (a YAML scalar): "expected a text, got a list or a map" (yaml-cpp alone would say
+  // "bad conversion", naming neither the file nor the field).
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) {
+      fail(field, "expected a text, got a list or a map");
+    }
+    return node.Scalar();
+  }
+
   // true or false: "expected true or false".
   bool boolean(const YAML::Node& node, const std::string& field) const {
     return as<bool>(node, field, "expected true or false");

@@ -34,6 +34,12 @@ PlanStatus check_geometry(std::span<const Vec3d> waypoints_ned) {
     if (!finite(waypoints_ned[r])) {
       return plan_failure(PlanError::kBadWaypoint, int(r), "way-point %zu is not finite", r);
     }
+    if (waypoints_ned[r].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      return plan_failure(PlanError::kBadWaypoint, int(r),
+                          "way-point %zu: a coordinate of %.3g m, beyond the %.0e m of a local "
+                          "NED frame",
+                          r, waypoints_ned[r].cwiseAbs().maxCoeff(), kMaxCoordinate);
+    }
   }
   for (std::size_t r = 0; r + 1 < n; ++r) {
     const Vec3d d = waypoints_ned[r + 1] - waypoints_ned[r];

@@ -1,6 +1,6 @@
 // The checks of a mission and its options that need no motion library (section III's input):
 // way-point count and capacity, one speed per segment, the sample period, the cosine support
-// and the hover time, finite way-points, distinct consecutive way-points, segments with a
+// and the hover time, finite way-points within a local frame, distinct consecutive way-points, segments with a
 // horizontal track and no 180 degree reversal. The smoother runs them first; what depends on the
 // library (speeds that are trims, maneuvers that exist) it checks as it prepares its work.
 #pragma once
@@ -14,6 +14,9 @@ namespace helix::smoother {
 // m: consecutive way-points closer than this are duplicates; a segment whose horizontal length
 // is below it is vertical (it has no track).
 inline constexpr double kCoincidentDistance = 1e-6;
+// m: the largest |north|, |east|, |down| of a way-point: a local NED frame (a quarter of the
+// Earth's circumference), where doubles still resolve 2 nm.
+inline constexpr double kMaxCoordinate = 1e7;
 // rad: a track change |Δχ| above pi minus this is a reversal.
 inline constexpr double kReversalTolerance = 1e-6;
 

@@ -46,7 +46,7 @@ MissionFile parse_mission(const std::string& yaml_text, const std::string& origi
     const std::string key = item.first.as<std::string>();
     const YAML::Node& v = item.second;
     if (key == "name") {
-      m.name = v.as<std::string>();
+      m.name = f.text(v, key);
     } else if (key == "waypoints") {
       if (!v.IsSequence()) f.fail(key, "expected a list of [north, east, down]");
       for (std::size_t i = 0; i < v.size(); ++i) {
@@ -79,13 +79,13 @@ MissionFile parse_mission(const std::string& yaml_text, const std::string& origi
       m.hover_time = f.number(v, key);
     } else if (key == "strategy") {
       try {
-        m.options.strategy = parse_strategy(v.as<std::string>());
+        m.options.strategy = parse_strategy(f.text(v, key));
       } catch (const MissionFileError& e) {
         throw MissionFileError(origin + ": " + e.what());
       }
     } else if (key == "mode") {
       try {
-        m.options.mode = parse_mode(v.as<std::string>());
+        m.options.mode = parse_mode(f.text(v, key));
       } catch (const MissionFileError& e) {
         throw MissionFileError(origin + ": " + e.what());
       }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -209,8 +210,13 @@ void run_plan(const PlanCommandOptions& o) {
   const sm::PlanStatus& status = sizing->plan(mission, first);
   if (!status.ok()) throw CliError(std::string("plan rejected: ") + status.reason.data());
   if (!(options.sample_period > 0.0) || sizing->total_time() / options.sample_period > 5e6) {
-    throw CliError("--sample-period too small for a plan of " +
-                   std::to_string(sizing->total_time()) + " s");
+    std::ostringstream why;
+    why << "the plan of " << file.name << " lasts " << sizing->total_time()
+        << " s: " << sizing->total_time() / options.sample_period
+        << " goal samples at sample_period " << options.sample_period
+        << " s, more than 5e+06; shorten the mission or raise "
+        << (o.sample_period ? "--sample-period" : "the mission's sample_period");
+    throw CliError(why.str());
   }
   capacities.max_samples =
       static_cast<std::size_t>(std::ceil(sizing->total_time() / options.sample_period)) + 4;

@@ -76,6 +76,13 @@ TEST(Definition, ErrorsNameTheField) {
                 .find("trims[0] (a): altitude 20000 m: outside -500..11000 m"),
             std::string::npos)
       << error_of(head + "trims: [{name: a, speed: 10, altitude: 20000}]\n");
+  // Was "yaml-cpp: error at line 3, column 16: bad conversion".
+  EXPECT_NE(error_of(head + "trims: [{name: [a], speed: 10}]\n")
+                .find("def.yaml: trims[0].name: expected a text, got a list or a map"),
+            std::string::npos);
+  EXPECT_NE(error_of("library_id: [x]\nvehicle: v.yaml\ntrims: [{name: a, speed: 10}]\n")
+                .find("def.yaml: library_id: expected a text"),
+            std::string::npos);
   // Two names for one flight condition would be two trims of one state.
   EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}, {name: b, speed: 10.0}]\n")
                 .find("trims[1] (b): the same flight condition as trim 'a'"),

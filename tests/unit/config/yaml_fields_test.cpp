@@ -58,6 +58,15 @@ TEST(YamlFields, UnknownKeys) {
   EXPECT_EQ(error_of([&] { f.reject_unknown_keys(node, "", {"speed", "colour"}); }), "no error");
 }
 
+TEST(YamlFields, Texts) {
+  const Fields f("m.yaml");
+  EXPECT_EQ(f.text(YAML::Load("lynx-1"), "name"), "lynx-1");
+  EXPECT_EQ(error_of([&] { f.text(YAML::Load("[a, b]"), "name"); }),
+            "m.yaml: name: expected a text, got a list or a map");
+  EXPECT_EQ(error_of([&] { f.text(YAML::Load("{a: 1}"), "name"); }),
+            "m.yaml: name: expected a text, got a list or a map");
+}
+
 TEST(YamlFields, Numbers) {
   const Fields f("m.yaml");
   EXPECT_EQ(f.number(YAML::Load("-2.5e3"), "x"), -2500.0);

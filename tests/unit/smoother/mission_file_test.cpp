@@ -42,6 +42,9 @@ TEST(MissionFile, ErrorsNameTheField) {
   expect_error(ok + "speedz: 3\n", "speedz: unknown field");
   expect_error(ok + "mode: fast\n", "mode");
   expect_error(ok + "strategy: best\n", "strategy");
+  // Was "yaml-cpp: error at line 1, column 7: bad conversion", naming neither file nor field.
+  expect_error(ok + "name: [a, b]\n", "m.yaml: name: expected a text, got a list or a map");
+  expect_error(ok + "mode: {a: 1}\n", "m.yaml: mode: expected a text");
   expect_error(ok + "hover_start: maybe\n", "hover_start");
   expect_error(ok + "sample_period: 0\n", "sample_period");
   expect_error("waypoints: [[0,0,0],[1,0,0],[2,1,0]]\nspeeds: [20, 20, 20]\n",

@@ -41,6 +41,11 @@ TEST(SmootherRejects, BadInput) {
   expect_rejected(s, {{}, {}}, PlanError::kTooFewWaypoints, "at least 2");
   expect_rejected(s, {{Vec3d(0, 0, 0), Vec3d(nan, 0, 0)}, {30}}, PlanError::kBadWaypoint,
                   "way-point 1 is not finite");
+  // Was "internal: the primitive chain ends ... m from the last way-point", a 300-digit number.
+  expect_rejected(s, {{Vec3d(0, 0, 0), Vec3d(1e300, 0, 0)}, {30}}, PlanError::kBadWaypoint,
+                  "way-point 1: a coordinate of 1e+300 m, beyond the 1e+07 m of a local NED frame");
+  expect_rejected(s, {{Vec3d(0, 0, 0), Vec3d(1000, 0, -1.5e7)}, {30}}, PlanError::kBadWaypoint,
+                  "way-point 1: a coordinate of 1.5e+07 m");
   expect_rejected(s, {{Vec3d(0, 0, 0), Vec3d(1000, 0, 0), Vec3d(1000, 0, 0)}, {30, 30}},
                   PlanError::kDuplicateWaypoint, "duplicates");
   expect_rejected(s, {{Vec3d(0, 0, 0), Vec3d(0, 0, -50)}, {30}}, PlanError::kVerticalSegment,
