@@ -1,8 +1,9 @@
 // The checks of a mission and its options that need no motion library (section III's input):
 // way-point count and capacity, one speed per segment, the sample period, the cosine support
-// and the hover time, finite way-points within a local frame, distinct consecutive way-points, segments with a
-// horizontal track and no 180 degree reversal. The smoother runs them first; what depends on the
-// library (speeds that are trims, maneuvers that exist) it checks as it prepares its work.
+// and the hover time, finite way-points within a local frame, distinct consecutive way-points,
+// segments with a horizontal track and no 180 degree reversal. The smoother runs them first;
+// what depends on the library (speeds that are trims, maneuvers that exist) it checks as it
+// prepares its work.
 #pragma once
 
 #include <cstddef>
