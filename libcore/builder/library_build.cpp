@@ -114,9 +114,9 @@ std::vector<ManeuverSpec> maneuver_specs(const LibraryDefinition& def,
 
 primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& params,
                                                  const LibraryDefinition& def,
-                                                 const library::Trim& from,
-                                                 const library::Trim& to) {
-  primitives::ManeuverOptions options;
+                                                 const library::Trim& from, const library::Trim& to,
+                                                 const primitives::ManeuverOptions& base) {
+  primitives::ManeuverOptions options = base;
   options.n_max = def.n_max;
   // Between two turning trims the track keeps turning through the maneuver, so Δχ = 0 would
   // force a turn reversal: Δχ is left free there and the smoother accounts for it (38), (56).

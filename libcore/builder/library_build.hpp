@@ -27,10 +27,14 @@ primitives::TrimSolution solve_trim_spec(const vehicle::VehicleParams& params,
 std::vector<ManeuverSpec> maneuver_specs(const LibraryDefinition& def,
                                          const std::vector<library::Trim>& trims);
 
+// The maneuver from -> to under the definition's rules (n_max, Δχ = 0 except between two turns,
+// Δz = 0 between level trims, Δr·e2 = 0 between straight ones, the Δχ retry out of a turn),
+// the other solver options from `base` (e.g. a request's duration guess and element cap). The
+// builder and helix-library-server's on-demand maneuvers both solve through here.
 primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& params,
                                                  const LibraryDefinition& def,
-                                                 const library::Trim& from,
-                                                 const library::Trim& to);
+                                                 const library::Trim& from, const library::Trim& to,
+                                                 const primitives::ManeuverOptions& base = {});
 
 struct SolvedManeuver {
   ManeuverSpec spec;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "builder/library_build.hpp"
 #include "builder/library_definition.hpp"
 #include "builder/library_edit.hpp"
 #include "common_convert.hpp"
@@ -47,6 +48,7 @@ struct Job {
   helix::PrimitiveRequest request;
   helix::library::Trim from;  // copies of the maneuver's trims, taken when accepted
   helix::library::Trim to;
+  double n_max = 0.0;  // the request's load-factor limit, else DEFAULT_N_MAX (the library's)
   std::optional<helix::primitives::TrimSolution> trim;
   std::optional<helix::primitives::ManeuverSolution> maneuver;
   double solve_time = 0.0;
@@ -126,7 +128,8 @@ class LibraryServer {
     reply_writer_.write(out);
   }
 
-  // n_max and duration_guess: a number, or <= 0 for the default (a NaN is not a default).
+  // n_max and duration_guess: a number, or <= 0 for the default (a NaN is not a default);
+  // max_grid_elements within the refinement's largest grid, or 0 for the default.
   static hb::EditOutcome maneuver_options_problem(const helix::PrimitiveRequest& r) {
     const auto refused = [](const std::string& what) {
       return hb::EditOutcome{Status::kRejected, helix::library::kNoId, what};
@@ -143,6 +146,12 @@ class LibraryServer {
     if (!std::isfinite(r.duration_guess())) {
       return refused("duration_guess " + num(r.duration_guess()) +
                      ": must be finite (s), or <= 0 for the server's");
+    }
+    const auto most =
+        static_cast<std::uint32_t>(helix::primitives::ManeuverOptions{}.max_elements_verification);
+    if (r.max_grid_elements() == 1 || r.max_grid_elements() > most) {
+      return refused("max_grid_elements " + std::to_string(r.max_grid_elements()) +
+                     ": must be in 2.." + std::to_string(most) + ", or 0 for the server's");
     }
     return hb::EditOutcome{Status::kDone, helix::library::kNoId, ""};
   }
@@ -194,6 +203,7 @@ class LibraryServer {
     if (const auto* t = library_.find_trim(r.to_trim_id())) {
       job.to = *t;
     }
+    job.n_max = r.n_max() > 0.0 ? r.n_max() : helix::DEFAULT_N_MAX;  // the library's, published
     {
       std::lock_guard lock(mutex_);
       pending_.push_back(std::move(job));
@@ -236,15 +246,20 @@ class LibraryServer {
           request.condition = helix::convert::from_idl(job.request.condition());
           job.trim = helix::primitives::solve_trim(params_, request);
         } else {
-          helix::primitives::ManeuverOptions options;
-          options.zero_track_change = job.request.zero_track_change();
-          if (job.request.n_max() > 0.0) {
-            options.n_max = job.request.n_max();
-          }
+          // The builder's rules for this pair of trims (Δz = 0 between level trims, Δr·e2 = 0
+          // between straight ones, the Δχ retry out of a turn): one code path for both, so an
+          // added maneuver keeps the smoother's closure as a built one does.
+          hb::LibraryDefinition rules;
+          rules.n_max = job.n_max;
+          rules.zero_track_change = job.request.zero_track_change();
+          helix::primitives::ManeuverOptions base;
           if (job.request.duration_guess() > 0.0) {
-            options.initial_duration = job.request.duration_guess();
+            base.initial_duration = job.request.duration_guess();
           }
-          job.maneuver = helix::primitives::solve_maneuver(params_, job.from, job.to, options);
+          if (job.request.max_grid_elements() > 0) {
+            base.max_elements = static_cast<int>(job.request.max_grid_elements());
+          }
+          job.maneuver = hb::solve_maneuver_spec(params_, rules, job.from, job.to, base);
         }
       } catch (const std::exception& error) {
         helix::primitives::TrimSolution failed;

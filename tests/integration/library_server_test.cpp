@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "executables.hpp"
 #include "process.hpp"
@@ -79,13 +82,32 @@ TEST_F(LibraryServer, ServesGrowsAndRefuses) {
   out = run({"library", "info", fetched, "--json"}, kDomain, &status);
   EXPECT_NE(out.find("\"level_25\""), std::string::npos) << out;
 
+  // Defect 10: an on-demand maneuver bypassed the builder's rules. Between two straight and
+  // level trims it now ends at the start altitude and on the start line, as a built one does.
+  out = run({"library", "request", "add-maneuver", "--library-id", "test-trims", "--from", "1",
+             "--to", "4", "--timeout", "240"},
+            kDomain, &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("DONE: primitive 1, library revision 3"), std::string::npos) << out;
+  out = run({"library", "fetch", "--library-id", "test-trims", "--out", fetched}, kDomain, &status);
+  ASSERT_EQ(status, 0) << out;
+  out = run({"library", "info", fetched, "--json"}, kDomain, &status);
+  {
+    const auto info = nlohmann::json::parse(out.substr(out.find('{')));
+    ASSERT_EQ(info["maneuvers"].size(), 1u) << out;
+    const auto& dr = info["maneuvers"][0]["delta_r_local"];
+    EXPECT_GT(dr[0].get<double>(), 10.0) << out;            // it flies forward
+    EXPECT_LT(std::abs(dr[1].get<double>()), 1e-3) << out;  // Δr·e2 = 0
+    EXPECT_LT(std::abs(dr[2].get<double>()), 1e-3) << out;  // Δz = 0
+  }
+
   // Beyond the power available: refused with the reason, library unchanged.
   out = run({"library", "request", "add-trim", "--library-id", "test-trims", "--speed", "120",
              "--timeout", "60"},
             kDomain, &status);
   EXPECT_NE(status, 0) << out;
   EXPECT_NE(out.find("FAILED"), std::string::npos) << out;
-  EXPECT_NE(out.find("revision 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("revision 3"), std::string::npos) << out;
 
   // An unknown trim in a maneuver request is rejected before any solving.
   out = run({"library", "request", "add-maneuver", "--library-id", "test-trims", "--from", "1",
@@ -117,7 +139,7 @@ TEST_F(LibraryServer, ServesGrowsAndRefuses) {
              "--name", "cruise_25"},
             kDomain, &status);
   EXPECT_EQ(status, 0) << out;
-  EXPECT_NE(out.find("ALREADY_PRESENT: primitive 4, library revision 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("ALREADY_PRESENT: primitive 4, library revision 3"), std::string::npos) << out;
   out = run({"library", "request", "add-trim", "--library-id", "test-trims", "--speed", "25",
              "--altitude", "20000"},
             kDomain, &status);
