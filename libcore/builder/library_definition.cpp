@@ -22,13 +22,19 @@ void check_keys(const Fields& f, const YAML::Node& node, config::Keys allowed,
   f.reject_unknown_keys(node, where, allowed);
 }
 
+// A text that must be present and non-empty: "<field>: missing" otherwise.
+std::string required_text(const Fields& f, const YAML::Node& node, const std::string& field) {
+  std::string text = node ? f.text(node, field) : std::string();
+  if (text.empty()) {
+    f.fail(field, "missing");
+  }
+  return text;
+}
+
 TrimSpec parse_trim(const Fields& f, const YAML::Node& node, const std::string& where) {
   check_keys(f, node, {"name", "speed", "climb_rate", "turn_rate", "altitude"}, where);
   TrimSpec spec;
-  if (!node["name"] || f.text(node["name"], where + ".name").empty()) {
-    f.fail(where + ".name", "missing");
-  }
-  spec.name = f.text(node["name"], where + ".name");
+  spec.name = required_text(f, node["name"], where + ".name");
   const std::string at = where + " (" + spec.name + ")";
   if (!node["speed"]) {
     f.fail(at + ".speed", "missing");
@@ -84,10 +90,7 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
        "zero_lateral_change", "trims", "maneuver_rules", "maneuvers"},
       "");
   LibraryDefinition def;
-  if (!root["library_id"] || f.text(root["library_id"], "library_id").empty()) {
-    f.fail("library_id", "missing");
-  }
-  def.library_id = f.text(root["library_id"], "library_id");
+  def.library_id = required_text(f, root["library_id"], "library_id");
   if (def.library_id.size() > 64) {
     f.fail("library_id", "longer than 64 characters");
   }

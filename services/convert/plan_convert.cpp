@@ -138,30 +138,31 @@ helix::GoalSample to_idl(const smoother::GoalSample& g) {
   return out;
 }
 
+// A reply addressed as `source` (the request, or the plan echoing it) is.
+template <class Source>
+helix::PlanReply addressed(const Source& source, helix::PlanStatus status,
+                           const helix::Time& stamp) {
+  helix::PlanReply out;
+  out.schema_version(helix::SCHEMA_VERSION);
+  out.vehicle_id(source.vehicle_id());
+  out.requester(source.requester());
+  out.request_id(source.request_id());
+  out.stamp(stamp);
+  out.status(status);
+  return out;
+}
 }  // namespace
 
 helix::PlanReply rejected_reply(const helix::PathRequest& r, const std::string& reason,
                                 double compute_time, const helix::Time& stamp) {
-  helix::PlanReply out;
-  out.schema_version(helix::SCHEMA_VERSION);
-  out.vehicle_id(r.vehicle_id());
-  out.requester(r.requester());
-  out.request_id(r.request_id());
-  out.stamp(stamp);
-  out.status(helix::PLAN_STATUS_REJECTED);
+  helix::PlanReply out = addressed(r, helix::PLAN_STATUS_REJECTED, stamp);
   out.reason(reason);
   out.compute_time(compute_time);
   return out;
 }
 
 helix::PlanReply accepted_reply(const helix::PlannedTrajectory& plan, const helix::Time& stamp) {
-  helix::PlanReply out;
-  out.schema_version(helix::SCHEMA_VERSION);
-  out.vehicle_id(plan.vehicle_id());
-  out.requester(plan.requester());
-  out.request_id(plan.request_id());
-  out.stamp(stamp);
-  out.status(helix::PLAN_STATUS_ACCEPTED);
+  helix::PlanReply out = addressed(plan, helix::PLAN_STATUS_ACCEPTED, stamp);
   out.library_id(plan.library_id());
   out.library_revision(plan.library_revision());
   out.total_duration(plan.total_duration());
