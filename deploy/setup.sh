@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libsundials-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libssl-dev openssl
   gnuplot-nox python3
 )
 

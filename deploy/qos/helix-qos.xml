@@ -33,9 +33,31 @@
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>helix.udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
     <participant profile_name="helix.participant">
       <rtps>
         <name>helix</name>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- UDPv4 only (no shared memory): between hosts, and where the traffic must be on the wire. -->
+    <participant profile_name="helix.participant.udp">
+      <rtps>
+        <name>helix</name>
+        <userTransports>
+          <transport_id>helix.udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <leaseDuration><sec>5</sec></leaseDuration>

@@ -84,7 +84,7 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
   convert::check_bounded(o.vehicle_id, "--vehicle-id");
   const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0));
   const std::string service = "helix-controller/" + o.vehicle_id;
-  hd::Participant participant(hd::participant_options(o.dds, "helix-control"));
+  hd::Participant participant(hd::participant_options(o.dds, "helix-cli/control"));
   hd::Writer<helix::ControlModeRequestPubSubType> writer(participant,
                                                          helix::TOPIC_CONTROL_MODE_REQUEST);
   hd::Reader<helix::TrackingStatusPubSubType> status_reader(participant,
@@ -175,7 +175,7 @@ void add_control_command(CLI::App& app) {
       ->required();
   wait->add_option("--timeout", o->timeout, "Seconds to wait")->capture_default_str();
   wait->callback([o] {
-    hd::Participant participant(hd::participant_options(o->dds, "helix-control"));
+    hd::Participant participant(hd::participant_options(o->dds, "helix-cli/control"));
     hd::Reader<helix::TrackingStatusPubSubType> status(participant, helix::TOPIC_TRACKING_STATUS);
     wait_complete(status, o->vehicle_id, o->timeout);
   });

@@ -20,6 +20,7 @@
 #include "helix_dds/environment.hpp"
 #include "helix_dds/qos_profiles.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "helix_dds/topic_catalog.hpp"
 
 namespace helix::cli {
 
@@ -38,8 +39,8 @@ void run_ping(const DdsOptions& o) {
   if (o.count < 1 || o.count > 10000) {
     throw CliError("--count must be in 1..10000");
   }
-  helix::dds::Participant participant(helix::dds::participant_options(o.dds, "helix-dds-ping"));
-  const std::string topic = "helix/ping";
+  helix::dds::Participant participant(helix::dds::participant_options(o.dds, "helix-cli/dds-ping"));
+  const std::string topic(helix::dds::kPingTopic);
   helix::dds::Writer<helix::HealthPubSubType> writer(participant, topic, o.writer_profile);
   helix::dds::Reader<helix::HealthPubSubType> reader(participant, topic, o.reader_profile);
   if (!writer.wait_for_matched(1, std::chrono::seconds(5))) {
@@ -135,7 +136,8 @@ void print_lost(const std::string& service, double silent_s, bool json) {
 void run_monitor(const DdsOptions& o) {
   using Clock = std::chrono::steady_clock;
   helix::dds::block_shutdown_signals();
-  helix::dds::Participant participant(helix::dds::participant_options(o.dds, "helix-dds-monitor"));
+  helix::dds::Participant participant(
+      helix::dds::participant_options(o.dds, "helix-cli/dds-monitor"));
   helix::dds::Reader<helix::HealthPubSubType> reader(participant, std::string(helix::TOPIC_HEALTH),
                                                      o.reader_profile);
   const auto deadline =

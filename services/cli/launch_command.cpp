@@ -47,6 +47,8 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--domain", o->launch.domain,
                   "DDS domain id for every process (default: the file's, $HELIX_DOMAIN_ID, 0)");
   cmd->add_option("--qos-file", o->launch.qos_file, "Fast DDS XML QoS profiles, for every process");
+  cmd->add_option("--security", o->launch.security_dir,
+                  "DDS-Security folder for every process (default: $HELIX_SECURITY_DIR, none)");
   cmd->add_option("--timeout", o->launch.timeout, "Seconds for the whole launch (0: none)");
   cmd->add_option("--var", o->vars, "NAME=VALUE: sets a variable of the file's vars")
       ->allow_extra_args(false);

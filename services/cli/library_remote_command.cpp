@@ -42,7 +42,7 @@ std::chrono::milliseconds timeout_of(const RemoteOptions& o) {
 
 void run_fetch(const RemoteOptions& o) {
   const auto timeout = timeout_of(o);
-  hd::Participant participant(hd::participant_options(o.dds, "helix-library-fetch"));
+  hd::Participant participant(hd::participant_options(o.dds, "helix-cli/library-fetch"));
   hd::Reader<helix::MotionLibraryPubSubType> reader(participant, helix::TOPIC_MOTION_LIBRARY);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   helix::MotionLibrary sample;
@@ -109,7 +109,7 @@ void run_request(const RemoteOptions& o, helix::PrimitiveRequestKind kind) {
   if (o.library_id.empty()) {
     throw CliError("--library-id is required");
   }
-  hd::Participant participant(hd::participant_options(o.dds, "helix-library-request"));
+  hd::Participant participant(hd::participant_options(o.dds, "helix-cli/library-request"));
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   expect_served(participant, o.library_id, deadline, o.timeout);
   hd::Reader<helix::PrimitiveReplyPubSubType> replies(participant, helix::TOPIC_PRIMITIVE_REPLY);

@@ -138,7 +138,7 @@ void run_remote_plan(const smoother::MissionFile& mission, const RemotePlanOptio
   request.request_id(1);
   request.library_id(o.library_id);
   request.stamp(hd::wall_clock_now());
-  hd::Participant participant(hd::participant_options(o.dds, "helix-plan"));
+  hd::Participant participant(hd::participant_options(o.dds, "helix-cli/plan"));
   hd::Reader<helix::PlanReplyPubSubType> replies(participant, helix::TOPIC_PLAN_REPLY);
   hd::Reader<helix::PlannedTrajectoryPubSubType> plans(participant,
                                                        helix::TOPIC_PLANNED_TRAJECTORY);

@@ -32,7 +32,7 @@ void run_record(const RecordOptions& o) {
     throw CliError("record: --duration must be >= 0");
   }
   record::RecorderOptions ro;
-  ro.participant = dds::participant_options(o.dds, "helix-record");
+  ro.participant = dds::participant_options(o.dds, "helix-cli/record");
   ro.out = o.out;
   ro.topics = o.topics;
   ro.duration = o.duration;

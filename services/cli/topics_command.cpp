@@ -1,4 +1,5 @@
 // `helix topics`: the topic contract as a table or JSON, from the DDS layer's catalog.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,27 @@
 namespace helix::cli {
 
 namespace {
+// "a b c" -> ["a", "b", "c"]: the catalog's identities, one JSON string each.
+nlohmann::json identities(std::string_view list) {
+  nlohmann::json out = nlohmann::json::array();
+  std::size_t at = 0;
+  while (at < list.size()) {
+    const std::size_t end = std::min(list.find(' ', at), list.size());
+    if (end > at) out.push_back(std::string(list.substr(at, end - at)));
+    at = end + 1;
+  }
+  return out;
+}
+
+// "a b c" -> "a, b, c" for the table.
+std::string joined(std::string_view list) {
+  std::string out;
+  for (const auto& name : identities(list)) {
+    out += (out.empty() ? "" : ", ") + name.get<std::string>();
+  }
+  return out;
+}
+
 void run_topics(bool json) {
   const auto catalog = helix::dds::topic_catalog();
   if (json) {
@@ -20,8 +42,8 @@ void run_topics(bool json) {
                                {"type", t.type},
                                {"qos_class", helix::dds::profile_base(t.topic_class)},
                                {"key", t.key},
-                               {"writers", t.writers},
-                               {"readers", t.readers}});
+                               {"writers", identities(t.writers)},
+                               {"readers", identities(t.readers)}});
     }
     std::cout << out.dump(2) << '\n';
     return;
@@ -32,8 +54,8 @@ void run_topics(bool json) {
             << "writers -> readers\n";
   for (const auto& t : catalog) {
     std::cout << std::setw(30) << t.name << std::setw(28) << t.type << std::setw(15)
-              << helix::dds::profile_base(t.topic_class) << t.writers << " -> " << t.readers
-              << '\n';
+              << helix::dds::profile_base(t.topic_class) << joined(t.writers) << " -> "
+              << joined(t.readers) << '\n';
   }
 }
 }  // namespace

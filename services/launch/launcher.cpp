@@ -68,7 +68,8 @@ class Launch {
     hd::ParticipantOptions p;
     p.domain_id = domain_;
     p.qos_file = hd::resolve_qos_file(options_.qos_file);
-    p.name = "helix-launch";
+    p.name = "helix-cli/launch";
+    p.security = {security_dir_, "helix-cli"};
     hd::Participant participant(p);
     hd::Reader<helix::HealthPubSubType> health(participant, helix::TOPIC_HEALTH);
     say("system '" + system_.name + "' on domain " + std::to_string(domain_) + ", run folder " +
@@ -109,6 +110,7 @@ class Launch {
             ? options_.domain
             : (loaded.system.domain >= 0 ? std::optional<int>(loaded.system.domain) : std::nullopt);
     domain_ = hd::resolve_domain_id(domain);
+    security_dir_ = hd::resolve_security_dir(options_.security_dir);
     run_dir_ = options_.run_dir.empty() ? "helix-runs/" + loaded.system.name + "-" + utc_stamp()
                                         : options_.run_dir;
     std::error_code ec;
@@ -137,6 +139,7 @@ class Launch {
     base["HELIX_DOMAIN_ID"] = std::to_string(domain_);
     base["HELIX_RUN_DIR"] = run_dir_;
     if (!options_.qos_file.empty()) base["HELIX_QOS_FILE"] = options_.qos_file;
+    if (!security_dir_.empty()) base["HELIX_SECURITY_DIR"] = security_dir_;
     const auto unit = [&](bool job, std::size_t i, const std::string& name,
                           const std::string& executable, const std::vector<std::string>& args,
                           const std::vector<std::pair<std::string, std::string>>& env) {
@@ -274,6 +277,7 @@ class Launch {
   SystemFile system_;
   int domain_ = 0;
   std::string run_dir_;
+  std::string security_dir_;
   std::vector<Unit> processes_;
   std::vector<Unit> jobs_;
   std::map<int, const Unit*> running_;  // pid -> unit

@@ -19,6 +19,7 @@ struct LaunchOptions {
   std::string run_dir;        // empty: helix-runs/NAME-YYYYMMDDTHHMMSSZ in the working directory
   std::optional<int> domain;  // else the file's domain, else $HELIX_DOMAIN_ID, else 0
   std::string qos_file;       // passed to the children as HELIX_QOS_FILE when given
+  std::string security_dir;   // else $HELIX_SECURITY_DIR; passed to the children as it
   double timeout = 0.0;       // s for the whole launch; 0 = none
   std::map<std::string, std::string> vars;  // --var NAME=VALUE, over the file's vars
   std::size_t log_lines = 15;               // lines of a failed unit's log shown

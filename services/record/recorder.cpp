@@ -20,8 +20,9 @@ using Clock = std::chrono::steady_clock;
 std::vector<dds::TopicInfo> selected_topics(const std::vector<std::string>& names) {
   std::vector<dds::TopicInfo> topics;
   if (names.empty()) {
-    const auto all = dds::topic_catalog();
-    topics.assign(all.begin(), all.end());
+    for (const dds::TopicInfo& info : dds::topic_catalog()) {
+      if (info.name != dds::kPingTopic) topics.push_back(info);
+    }
     return topics;
   }
   const std::string prefix = helix::TOPIC_PREFIX;

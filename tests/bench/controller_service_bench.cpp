@@ -4,7 +4,9 @@
 // k, then the StateEstimate of step k (level_20 flown north, slightly perturbed) and times that
 // write to the arrival of the ActuatorCommand answering step k, one step in flight at a time.
 // The controller holds the trim (--engage trim_hold). Prints p50, p99 and the maximum.
-// Run: helix_bench_controller_service [steps] (default 3000).
+// With --security DIR (deploy/security/make-security.sh) every participant is secure, each role
+// as its own identity: the price of DDS-Security on the control loop's latency.
+// Run: helix_bench_controller_service [steps] [--security DIR] (default 3000, plain).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,9 @@ namespace hd = helix::dds;
 
 int main(int argc, char** argv) {
   const helix::bench::ServiceBench bench(argc, argv, 3000, 171);
+  const std::string security = argc > 3 && std::string(argv[2]) == "--security" ? argv[3] : "";
+  auto env = bench.env;
+  if (!security.empty()) env["HELIX_SECURITY_DIR"] = security;
   const auto& lib = helix::control::test::trims();
   const std::string gains = (std::filesystem::temp_directory_path() /
                              ("helix-controller-bench-" + std::to_string(getpid()) + ".gains.yaml"))
@@ -45,12 +50,18 @@ int main(int argc, char** argv) {
   }
   helix::test::Process controller({HELIX_CONTROLLER_PATH, "--gains", gains, "--lock-step",
                                    "--engage", "trim_hold", "--lockstep-wait", "1"},
-                                  bench.env);
-  hd::Participant participant = helix::bench::participant_on(bench.domain, "controller-bench");
-  hd::Writer<helix::MotionLibraryPubSubType> library(participant, helix::TOPIC_MOTION_LIBRARY);
-  hd::Writer<helix::SimClockPubSubType> clock(participant, helix::TOPIC_SIM_CLOCK);
-  hd::Writer<helix::StateEstimatePubSubType> estimates(participant, helix::TOPIC_STATE_ESTIMATE);
-  hd::Reader<helix::ActuatorCommandPubSubType> commands(participant, helix::TOPIC_ACTUATOR_COMMAND);
+                                  env);
+  // One participant per role, so that each runs as its own identity when secure.
+  hd::Participant server =
+      helix::bench::participant_on(bench.domain, "helix-library-server/controller-bench", security);
+  hd::Participant sim =
+      helix::bench::participant_on(bench.domain, "helix-sim/controller-bench", security);
+  hd::Participant estimator =
+      helix::bench::participant_on(bench.domain, "helix-estimator/controller-bench", security);
+  hd::Writer<helix::MotionLibraryPubSubType> library(server, helix::TOPIC_MOTION_LIBRARY);
+  hd::Writer<helix::SimClockPubSubType> clock(sim, helix::TOPIC_SIM_CLOCK);
+  hd::Writer<helix::StateEstimatePubSubType> estimates(estimator, helix::TOPIC_STATE_ESTIMATE);
+  hd::Reader<helix::ActuatorCommandPubSubType> commands(sim, helix::TOPIC_ACTUATOR_COMMAND);
   library.write(hc::to_idl(lib));
   if (!clock.wait_for_matched(1, 30s) || !estimates.wait_for_matched(1, 30s) ||
       !commands.wait_for_matched(1, 30s) || !controller.wait_for_output("using library", 30s)) {
@@ -106,9 +117,10 @@ int main(int argc, char** argv) {
   }
   const helix::bench::Percentiles p = helix::bench::percentiles(latency);
   std::printf(
-      "StateEstimate -> ActuatorCommand over DDS (loopback, lock-step, %zu steps, last mode %s): "
-      "p50 %.0f us, p99 %.0f us, max %.0f us\n",
-      p.count, helix::control::to_string(last_mode), p.p50, p.p99, p.max);
+      "StateEstimate -> ActuatorCommand over DDS (%s, loopback, lock-step, %zu steps, last mode "
+      "%s): p50 %.0f us, p99 %.0f us, max %.0f us\n",
+      security.empty() ? "plain" : "DDS-Security", p.count, helix::control::to_string(last_mode),
+      p.p50, p.p99, p.max);
   controller.terminate();
   std::filesystem::remove(gains);
   return controller.wait(10s) == 0 ? 0 : 1;

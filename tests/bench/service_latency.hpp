@@ -29,10 +29,13 @@ struct ServiceBench {
   std::map<std::string, std::string> env;
 };
 
-// A participant on `domain` with the shipped QoS profiles (the environment already isolated).
-inline dds::Participant participant_on(int domain, const std::string& name) {
+// A participant on `domain` with the shipped QoS profiles (the environment already isolated);
+// with `security_dir`, secure as the identity its name starts with ("helix-sim/bench").
+inline dds::Participant participant_on(int domain, const std::string& name,
+                                       const std::string& security_dir = "") {
   dds::DdsCliOptions options;
   options.domain = domain;
+  options.security_dir = security_dir;
   return dds::Participant(dds::participant_options(options, name));
 }
 

@@ -65,7 +65,7 @@ helix_integration_test(helix_test_library_server library_server_test.cpp TIMEOUT
 helix_integration_test(helix_test_smoother_service smoother_service_test.cpp TIMEOUT 300)
 # helix-sim and helix-replay on the vehicle topics.
 helix_integration_test(helix_test_sim_service sim_service_test.cpp TIMEOUT 120)
-# The experiment's system file flown by helix launch on a short mission (domains 190-191).
+# The experiment's system file flown by helix launch on a short mission, plain and secure (domains 190-192).
 helix_integration_test(helix_test_experiment experiment_test.cpp TIMEOUT 600 SLOW
   LIBRARIES helix_flight nlohmann_json::nlohmann_json)
 # helix-estimator in the lock-step loop with helix-sim (domain 160).
@@ -78,3 +78,7 @@ helix_integration_test(helix_test_controller_service controller_service_test.cpp
 helix_integration_test(helix_test_launch_integration launch_test.cpp TIMEOUT 120)
 # helix record: a lock-step run recorded and exported, SIGINT and SIGKILL (domains 186-188).
 helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120)
+# DDS-Security: the files of deploy/security, a stranger and a forger refused by helix-sim, the
+# wire captured on the loopback (domains 200-206).
+helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)
+target_sources(helix_test_security PRIVATE sample_trajectory.cpp)

@@ -5,7 +5,9 @@
 //     field with the expected one; exit 0 when identical, 2 when different, 3 on timeout.
 //   read-plan --vehicle-id V [--timeout-ms T]: join late and print the vehicle's current plan,
 //     "plan of V: request R of Q, S samples"; exit 3 when none arrives within T ms.
-// Domain id and QoS file come from the DDS layer's usual sources (HELIX_DOMAIN_ID, ...).
+// Domain id, QoS file and security folder come from the DDS layer's usual sources
+// (HELIX_DOMAIN_ID, HELIX_QOS_FILE, HELIX_SECURITY_DIR); --identity NAME is the security identity,
+// --participant-profile P the participant profile (e.g. helix.participant.udp).
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -18,11 +20,16 @@
 
 namespace {
 
+std::string g_identity = "helix-cli";
+std::string g_profile = std::string(helix::dds::kParticipantProfile);
+
 helix::dds::ParticipantOptions options(const char* name) {
   helix::dds::ParticipantOptions o;
   o.domain_id = helix::dds::resolve_domain_id(std::nullopt);
   o.qos_file = helix::dds::resolve_qos_file("");
+  o.profile = g_profile;
   o.name = name;
+  o.security = {helix::dds::resolve_security_dir(""), g_identity};
   return o;
 }
 
@@ -98,6 +105,10 @@ int main(int argc, char** argv) {
         ms = std::stol(argv[i + 1]);
       } else if (flag == "--vehicle-id") {
         vehicle_id = argv[i + 1];
+      } else if (flag == "--identity") {
+        g_identity = argv[i + 1];
+      } else if (flag == "--participant-profile") {
+        g_profile = argv[i + 1];
       } else {
         throw helix::dds::DdsError("unknown option " + flag);
       }

@@ -52,25 +52,30 @@ std::pair<double, double> first_trim(const std::string& mode, int domain) {
   return {v_ned.norm(), -v_ned.z()};
 }
 
-std::vector<std::string> launch_args(const fs::path& run, int domain, const std::string& mode) {
+std::vector<std::string> launch_args(const fs::path& run, int domain, const std::string& mode,
+                                     const std::string& security_dir = "") {
   const auto [speed, climb_rate] = first_trim(mode, domain);
-  return {kHelix,
-          "launch",
-          kSystem,
-          "--run-dir",
-          run.string(),
-          "--domain",
-          std::to_string(domain),
-          "--var",
-          "library=" + kSubsetDir + "/subset.helixlib",
-          "--var",
-          "gains=" + kSubsetDir + "/subset.gains.yaml",
-          "--var",
-          "mode=" + mode,
-          "--var",
-          "initial_speed=" + std::to_string(speed),
-          "--var",
-          "initial_climb_rate=" + std::to_string(climb_rate)};
+  std::vector<std::string> args{kHelix,
+                                "launch",
+                                kSystem,
+                                "--run-dir",
+                                run.string(),
+                                "--domain",
+                                std::to_string(domain),
+                                "--var",
+                                "library=" + kSubsetDir + "/subset.helixlib",
+                                "--var",
+                                "gains=" + kSubsetDir + "/subset.gains.yaml",
+                                "--var",
+                                "mode=" + mode,
+                                "--var",
+                                "initial_speed=" + std::to_string(speed),
+                                "--var",
+                                "initial_climb_rate=" + std::to_string(climb_rate)};
+  if (!security_dir.empty()) {
+    args.insert(args.end(), {"--security", security_dir});
+  }
+  return args;
 }
 
 // Distance from p to the polyline through the plan's samples.
@@ -92,17 +97,22 @@ struct Flown {
   std::size_t scored = 0;
   bool complete = false;
   bool failsafe = false;  // the flight ended in the controller's FAILSAFE
+  double wall = 0.0;      // s, the launch from start to end
 };
 
 // One launch of the system file, to its end; the figures from its recording and its plan.
-Flown fly(const std::string& name, int domain, const std::string& mode, bool allow_failsafe) {
+Flown fly(const std::string& name, int domain, const std::string& mode, bool allow_failsafe,
+          const std::string& security_dir = "") {
   const fs::path run =
       fs::temp_directory_path() / ("helix-experiment-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(run);
   Flown f;
   {
-    Process launch(launch_args(run, domain, mode), launch_env(domain));
+    const auto args = launch_args(run, domain, mode, security_dir);
+    const auto start = std::chrono::steady_clock::now();
+    Process launch(args, launch_env(domain));
     const int status = launch.wait(240s);
+    f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string out = launch.output();
     // A controller FAILSAFE (tracking error beyond 50 m) ends the track job: a divergence, a
     // result for the non-compatibilized plan; anything else failing is a defect.
@@ -162,7 +172,30 @@ TEST(Experiment, TheCompatibilizedPlanIsTrackedAndTheInstantOneIsNot) {
   EXPECT_GT(instant.n_max, compatibilized.n_max);
   std::cout << "distance to the plan, RMS / max [m]: compatibilized " << compatibilized.rms << " / "
             << compatibilized.max << ", instant " << instant.rms << " / " << instant.max
-            << "; load factor " << compatibilized.n_max << " / " << instant.n_max << '\n';
+            << "; load factor " << compatibilized.n_max << " / " << instant.n_max
+            << "; compatibilized launch " << compatibilized.wall << " s wall\n";
+}
+
+// The same flight with DDS-Security on every participant (helix launch --security, the files of
+// deploy/security/make-security.sh): it flies within the same bounds; the wall time of the launch
+// against the plain one above is the pipeline's price of security.
+TEST(Experiment, TheSecurePipelineFliesTheCompatibilizedPlan) {
+  const fs::path security =
+      fs::temp_directory_path() / ("helix-experiment-security-" + std::to_string(getpid()));
+  fs::remove_all(security);
+  Process make({"/bin/bash", kSource + "/deploy/security/make-security.sh", security.string(),
+                "--helix", kHelix},
+               {});
+  ASSERT_EQ(make.wait(120s), 0) << make.output();
+  const Flown secure = fly("secure", 192, "compatibilized", false, security.string());
+  fs::remove_all(security);
+  EXPECT_GT(secure.scored, 50u * 120u);
+  EXPECT_TRUE(secure.complete);
+  EXPECT_LT(secure.rms, 1.0) << "max " << secure.max;
+  EXPECT_LT(secure.max, 3.0);
+  EXPECT_LT(secure.n_max, 1.6);
+  std::cout << "secure: distance to the plan, RMS / max [m] " << secure.rms << " / " << secure.max
+            << ", load factor " << secure.n_max << "; launch " << secure.wall << " s wall\n";
 }
 
 TEST(Experiment, AServiceKilledInFlightEndsTheLaunchNamingItAndLeavesNothing) {

@@ -117,7 +117,8 @@ std::map<std::string, std::string> isolated_dds_env(int domain_id) {
   return {{"HELIX_DOMAIN_ID", std::to_string(domain_id)},
           {"SKIP_DEFAULT_XML_FILE", "1"},
           {"ROS_DISCOVERY_SERVER", ""},
-          {"FASTRTPS_DEFAULT_PROFILES_FILE", ""}};
+          {"FASTRTPS_DEFAULT_PROFILES_FILE", ""},
+          {"HELIX_SECURITY_DIR", ""}};
 }
 
 void adopt_env(const std::map<std::string, std::string>& env) {

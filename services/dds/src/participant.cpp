@@ -37,7 +37,9 @@ void load_profiles_once(const std::string& qos_file) {
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options)
-    : domain_id_(options.domain_id), qos_file_(options.qos_file) {
+    : domain_id_(options.domain_id),
+      qos_file_(options.qos_file),
+      security_identity_(options.security.enabled() ? options.security.identity : "") {
   load_profiles_once(options.qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
@@ -48,7 +50,19 @@ Participant::Participant(const ParticipantOptions& options)
   if (!options.name.empty()) {
     qos.name(options.name);
   }
+  if (options.security.enabled()) {
+    check_security_files(options.security);
+    for (auto& [name, value] : security_properties(options.security)) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
   participant_ = factory->create_participant(options.domain_id, qos);
+  if (participant_ == nullptr && options.security.enabled()) {
+    throw DdsError("could not create a secure participant as '" + options.security.identity +
+                   "' on domain " + std::to_string(options.domain_id) +
+                   ": Fast DDS refused the files in '" + options.security.dir +
+                   "' (its log above says why)");
+  }
   if (participant_ == nullptr) {
     throw DdsError("could not create a participant on domain " + std::to_string(options.domain_id));
   }

@@ -15,6 +15,8 @@ struct DdsCliOptions {
   std::optional<int> domain;  // else $HELIX_DOMAIN_ID, else 0
   std::string qos_file;       // else $HELIX_QOS_FILE, else deploy/qos/helix-qos.xml
   std::string participant_profile = std::string(kParticipantProfile);
+  std::string security_dir;  // else $HELIX_SECURITY_DIR, else plain (no DDS-Security)
+  std::string identity;      // else the executable's own (its participant name before '/')
 };
 
 inline void add_dds_options(CLI::App& app, DdsCliOptions& options) {
@@ -24,6 +26,11 @@ inline void add_dds_options(CLI::App& app, DdsCliOptions& options) {
                  "Fast DDS XML QoS profiles (default: $HELIX_QOS_FILE, else the shipped file)");
   app.add_option("--participant-profile", options.participant_profile,
                  "Participant profile name in the QoS file");
+  app.add_option("--security", options.security_dir,
+                 "DDS-Security folder from deploy/security/make-security.sh (default: "
+                 "$HELIX_SECURITY_DIR, else none)");
+  app.add_option("--identity", options.identity,
+                 "Identity in the security folder (default: this executable's, e.g. helix-cli)");
 }
 
 // The options of a service of one vehicle: the DDS options and the vehicle id its topics carry.
@@ -48,7 +55,8 @@ inline void add_vehicle_service_options(CLI::App& app, VehicleServiceOptions& op
       ->capture_default_str();
 }
 
-// Resolves and validates the options (throws DdsError naming the bad value).
+// Resolves and validates the options (throws DdsError naming the bad value). The participant is
+// named "IDENTITY/ROLE": IDENTITY is the DDS-Security identity it runs as unless --identity.
 inline ParticipantOptions participant_options(const DdsCliOptions& options,
                                               const std::string& participant_name) {
   ParticipantOptions p;
@@ -56,6 +64,8 @@ inline ParticipantOptions participant_options(const DdsCliOptions& options,
   p.qos_file = resolve_qos_file(options.qos_file);
   p.profile = options.participant_profile;
   p.name = participant_name;
+  p.security.dir = resolve_security_dir(options.security_dir);
+  p.security.identity = options.identity.empty() ? identity_of(participant_name) : options.identity;
   return p;
 }
 

@@ -32,6 +32,12 @@ bool wait_until(Matched matched, int count, std::chrono::milliseconds timeout) {
   }
   return true;
 }
+// Why an entity may be refused under DDS-Security: the identity's permissions.
+inline std::string permission_hint(const Participant& participant, const std::string& action) {
+  if (participant.security_identity().empty()) return "";
+  return " (DDS-Security: the permissions of identity '" + participant.security_identity() +
+         "' may not allow it to " + action + " this topic)";
+}
 }  // namespace detail
 
 template <class PubSubType>
@@ -52,7 +58,7 @@ class Writer {
     writer_ = participant.publisher().create_datawriter(&topic, participant.writer_qos(profile));
     if (writer_ == nullptr) {
       throw DdsError("could not create a writer on '" + topic_name + "' with profile '" + profile +
-                     "'");
+                     "'" + detail::permission_hint(participant, "publish"));
     }
   }
   ~Writer() { participant_.publisher().delete_datawriter(writer_); }
@@ -117,7 +123,8 @@ class Reader {
     auto& topic = participant.topic<PubSubType>(topic_name);
     reader_ = participant.subscriber().create_datareader(&topic, qos);
     if (reader_ == nullptr) {
-      throw DdsError("could not create a reader on '" + topic_name + "' with " + what);
+      throw DdsError("could not create a reader on '" + topic_name + "' with " + what +
+                     detail::permission_hint(participant, "subscribe to"));
     }
   }
   ~Reader() { participant_.subscriber().delete_datareader(reader_); }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "helix_dds/qos_profiles.hpp"
+#include "helix_dds/security.hpp"
 
 namespace helix::dds {
 
@@ -20,18 +21,22 @@ struct ParticipantOptions {
   std::string qos_file;                                    // XML profiles (must exist)
   std::string profile = std::string(kParticipantProfile);  // participant profile name
   std::string name;                                        // participant name seen by peers
+  SecurityOptions security;                                // DDS-Security, off when dir is empty
 };
 
 class Participant {
  public:
   // Loads the XML profiles (throws DdsError if the file is malformed or the
-  // profile is unknown) and creates the participant on the domain.
+  // profile is unknown) and creates the participant on the domain; with security, checks the
+  // identity's files first (check_security_files) and refuses to start without them.
   explicit Participant(const ParticipantOptions& options);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
   int domain_id() const { return domain_id_; }
+  // The DDS-Security identity it runs as, "" when plain.
+  const std::string& security_identity() const { return security_identity_; }
   eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
 
   // Registers `PubSubType` once (TYPE_INFORMATION off for other vendors, trap 3)
@@ -55,6 +60,7 @@ class Participant {
 
   int domain_id_;
   std::string qos_file_;
+  std::string security_identity_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

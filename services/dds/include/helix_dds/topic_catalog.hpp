@@ -14,9 +14,12 @@ struct TopicInfo {
   std::string_view type;     // registered type name, e.g. "helix::PlannedTrajectory"
   TopicClass topic_class;    // selects the QoS profiles
   std::string_view key;      // key field, or "" for a keyless topic
-  std::string_view writers;  // who publishes
-  std::string_view readers;  // who subscribes
+  std::string_view writers;  // identities that publish, separated by spaces
+  std::string_view readers;  // identities that subscribe, separated by spaces
 };
+
+// `helix dds ping`'s round-trip topic (helix::Health samples): diagnostics, not the contract.
+inline constexpr std::string_view kPingTopic = "helix/ping";
 
 std::span<const TopicInfo> topic_catalog();
 
