@@ -37,12 +37,46 @@
       <transport_descriptor>
         <transport_id>helix.udp</transport_id>
         <type>UDPv4</type>
+        <!-- initial peers are tried on the well-known ports of participant ids 0..31 -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="helix.participant">
       <rtps>
         <name>helix</name>
         <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- With DDS-Security (--security) the default participant profile is this one: UDPv4 on the
+         loopback, discovery by unicast to this host's well-known ports, no multicast and no
+         shared memory. Debian 12's Fast DDS 2.9.1 has a data race in its SecurityManager when
+         handshakes with several participants are processed by different receive threads
+         (eProsima/Fast-DDS#3362, fixed in 2.9.2): with multicast discovery one secure launch of
+         the experiment in about five left a pair of participants unauthenticated for good; with
+         discovery on one unicast locator (one receive thread) none in 20 (README "Security").
+         Across hosts: a profile of the same shape listing the hosts (docs/security.md). -->
+    <participant profile_name="helix.participant.secure">
+      <rtps>
+        <name>helix</name>
+        <userTransports>
+          <transport_id>helix.udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
           <discovery_config>
             <leaseDuration><sec>5</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>

@@ -328,10 +328,14 @@ Commanded command_with_a_stranger(int domain, const std::string& security_dir,
   };
   hd::Participant watcher(options_on(domain, "helix-cli/watcher", as("helix-cli")));
   hd::Participant controller(options_on(domain, "helix-controller/test", as("helix-controller")));
-  hd::Participant intruder(options_on(domain, "stranger",
-                                      stranger == Stranger::kNoCertificate
-                                          ? hd::SecurityOptions{}
-                                          : hd::SecurityOptions{forged_dir, "helix-observer"}));
+  // The stranger speaks the transport of the system it attacks (the secure profile: unicast
+  // discovery on the loopback), so that only security keeps it out.
+  hd::ParticipantOptions stranger_options = options_on(
+      domain, "stranger",
+      stranger == Stranger::kNoCertificate ? hd::SecurityOptions{}
+                                           : hd::SecurityOptions{forged_dir, "helix-observer"});
+  if (secure) stranger_options.profile = std::string(hd::kSecureParticipantProfile);
+  hd::Participant intruder(stranger_options);
   hd::Reader<helix::VehicleStatePubSubType> states(watcher, helix::TOPIC_VEHICLE_STATE);
   hd::Writer<helix::ActuatorCommandPubSubType> legit(controller, helix::TOPIC_ACTUATOR_COMMAND);
   hd::Writer<helix::ActuatorCommandPubSubType> forged(intruder, helix::TOPIC_ACTUATOR_COMMAND);

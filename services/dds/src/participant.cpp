@@ -43,9 +43,12 @@ Participant::Participant(const ParticipantOptions& options)
   load_profiles_once(options.qos_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("unknown participant QoS profile '" + options.profile + "' in '" +
-                   options.qos_file + "'");
+  const std::string profile = options.security.enabled() && options.profile == kParticipantProfile
+                                  ? std::string(kSecureParticipantProfile)
+                                  : options.profile;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("unknown participant QoS profile '" + profile + "' in '" + options.qos_file +
+                   "'");
   }
   if (!options.name.empty()) {
     qos.name(options.name);

@@ -19,7 +19,9 @@ namespace helix::dds {
 struct ParticipantOptions {
   int domain_id = 0;                                       // 0..232, see environment.hpp
   std::string qos_file;                                    // XML profiles (must exist)
-  std::string profile = std::string(kParticipantProfile);  // participant profile name
+  std::string profile = std::string(kParticipantProfile);  // participant profile name; with
+                                                           // security the default becomes
+                                                           // kSecureParticipantProfile
   std::string name;                                        // participant name seen by peers
   SecurityOptions security;                                // DDS-Security, off when dir is empty
 };

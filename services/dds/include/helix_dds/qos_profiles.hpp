@@ -25,5 +25,8 @@ std::string reader_profile(TopicClass topic_class);
 
 // The participant profile every service uses unless told otherwise.
 inline constexpr std::string_view kParticipantProfile = "helix.participant";
+// The participant profile used instead of kParticipantProfile when DDS-Security is on
+// (deploy/qos/helix-qos.xml says why: unicast discovery on the loopback).
+inline constexpr std::string_view kSecureParticipantProfile = "helix.participant.secure";
 
 }  // namespace helix::dds
