@@ -133,7 +133,8 @@ primitives::ManeuverSolution solve_maneuver_spec(const vehicle::VehicleParams& p
   auto solution = primitives::solve_maneuver(params, from, to, options);
   // Δχ = 0 out of a turn asks for a turn reversal within the maneuver; where that does not
   // solve, Δχ is left free (the smoother's (36), (38) and (58) carry any Δχ_ij).
-  if (!solution.ok() && options.zero_track_change && from.turn_rate() != 0.0) {
+  if (!solution.ok() && solution.status != primitives::ManeuverStatus::kStopped &&
+      options.zero_track_change && from.turn_rate() != 0.0) {
     primitives::ManeuverOptions free_track = options;
     free_track.zero_track_change = false;
     auto retry = primitives::solve_maneuver(params, from, to, free_track);

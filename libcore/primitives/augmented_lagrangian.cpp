@@ -123,6 +123,26 @@ double AugmentedLagrangian::violation() const { return max_violation(0); }
 double AugmentedLagrangian::equality_violation() const { return max_violation(1); }
 double AugmentedLagrangian::inequality_violation() const { return max_violation(2); }
 
+namespace {
+// Ends a Ceres solve when the caller's stop predicate says so.
+class StopCallback : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const std::function<bool()>& stop) : stop_(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& /*summary*/) override {
+    if (stop_ && stop_()) {
+      stopped_ = true;
+      return ceres::SOLVER_ABORT;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  const std::function<bool()>& stop_;
+  bool stopped_ = false;
+};
+}  // namespace
+
 AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Options inner) {
   AlResult res;
   mu_ = options.initial_penalty;
@@ -131,6 +151,8 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
   inner.num_threads = 1;
   inner.logging_type = ceres::SILENT;
   inner.minimizer_progress_to_stdout = false;
+  StopCallback stop_callback(options.stop);
+  if (options.stop) inner.callbacks.push_back(&stop_callback);
   double previous = violation();
   std::string last_termination;
   for (int k = 1; k <= options.max_outer_iterations; ++k) {
@@ -142,6 +164,12 @@ AlResult AugmentedLagrangian::solve(const AlOptions& options, ceres::Solver::Opt
     res.optimality = optimality();
     res.penalty = mu_;
     last_termination = summary.message;
+    if (stop_callback.stopped() || (options.stop && options.stop())) {
+      res.status = AlResult::Status::kStopped;
+      res.reason = "stopped by the caller in outer iteration " + std::to_string(k) +
+                   " (violation " + std::to_string(res.violation) + ")";
+      return res;
+    }
     if (!std::isfinite(res.violation)) {
       res.status = AlResult::Status::kNotFinite;
       res.reason = "constraint values not finite";

@@ -5,6 +5,7 @@
 
 #include <ceres/ceres.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,10 +23,13 @@ struct AlOptions {
   double optimality_tolerance = 1e-5;  // KKT residual (kkt_residual.hpp), scaled units
   int max_outer_iterations = 25;
   int max_inner_iterations = 200;  // Ceres iterations per subproblem
+  // The caller's stop request (e.g. a time limit kept by a service: libcore reads no clock),
+  // polled before every Ceres iteration; when it returns true the solve ends kStopped.
+  std::function<bool()> stop;
 };
 
 struct AlResult {
-  enum class Status { kConverged, kNotConverged, kNotFinite };
+  enum class Status { kConverged, kNotConverged, kNotFinite, kStopped };
   Status status = Status::kNotConverged;
   int outer_iterations = 0;
   int inner_iterations = 0;

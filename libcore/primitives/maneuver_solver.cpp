@@ -318,6 +318,9 @@ RefinementEnd refine(const ManeuverProblem& p, Grid& g, ManeuverSolution& out) {
     out.levels.push_back(level);
     m.report.iterations += level.al.inner_iterations;
     m.report.outer_iterations += level.al.outer_iterations;
+    if (level.al.status == AlResult::Status::kStopped) {
+      return {out.levels.size() - 1, false, false};
+    }
     GridLevelResult result{level.elements, level.al.ok(), level.duration, level.finer_defect,
                            GridVerification::kNotRun};
     RefinementDecision decision = decide_refinement(result, state, rule);
@@ -351,7 +354,10 @@ void explain(const ManeuverOptions& options, const GridLevel& last, const Grid& 
              ManeuverSolution& out) {
   const library::ManeuverVerification& v = out.maneuver.verification;
   std::ostringstream why;
-  if (!last.al.ok()) {
+  if (last.al.status == AlResult::Status::kStopped) {
+    out.status = ManeuverStatus::kStopped;
+    why << last.al.reason << " on the " << g.elements() << "-element grid";
+  } else if (!last.al.ok()) {
     out.status = ManeuverStatus::kNotConverged;
     why << last.al.reason;
   } else if (options.verify && !v.passed) {
@@ -382,7 +388,7 @@ void finish(const ManeuverProblem& p, const Grid& g, const RefinementEnd& end,
   m.report.converged = last.al.ok() && end.accepted;
   describe(p.params, p.options.environment, g, p.from, p.to, &m);
   out.grid = g;
-  if (p.options.verify && !end.verified) {
+  if (p.options.verify && !end.verified && last.al.status != AlResult::Status::kStopped) {
     m.verification =
         verify_maneuver(p.params, p.options.environment, g, p.to, m, p.options.verification);
   }

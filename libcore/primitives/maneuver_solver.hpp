@@ -73,6 +73,7 @@ enum class ManeuverStatus {
   kNotVerified,     // converged, but the CVODE re-simulation ends outside the tolerances
   kNotRefined,      // converged (and verified), but refinement stopped short of the rule
   kInvalidRequest,  // an end trim's load factor exceeds n_max: infeasible at that end
+  kStopped,         // the caller's stop request (AlOptions::stop) ended it: no answer
 };
 
 struct ManeuverSolution {

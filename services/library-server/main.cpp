@@ -1,10 +1,13 @@
 // helix-library-server: serves a motion library (section II) on TOPIC_MOTION_LIBRARY
 // (durable: late joiners get the current revision) and grows it on request: trims and
 // maneuvers asked for on TOPIC_PRIMITIVE_REQUEST are solved on a worker thread, so solving
-// never blocks publishing or heartbeats; each outcome is answered on TOPIC_PRIMITIVE_REPLY.
+// never blocks publishing or heartbeats; each outcome is answered on TOPIC_PRIMITIVE_REPLY,
+// within --solve-timeout of the request's arrival (a maneuver not solved by then: FAILED).
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <iostream>
@@ -41,6 +44,7 @@ struct Options {
   std::string vehicle;
   bool save = false;
   int threads = 0;
+  double solve_timeout = 300.0;  // s from a request's arrival to its answer, queue included
 };
 
 // A request taken off the wire, and the solver's answer to it.
@@ -52,7 +56,15 @@ struct Job {
   std::optional<helix::primitives::TrimSolution> trim;
   std::optional<helix::primitives::ManeuverSolution> maneuver;
   double solve_time = 0.0;
+  std::chrono::steady_clock::time_point deadline;  // its answer is due (--solve-timeout)
+  std::string late;  // why it was answered FAILED for the time limit, "" when it was not
 };
+
+std::string seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
 
 helix::PrimitiveReplyStatus to_reply_status(Status s) {
   switch (s) {
@@ -99,6 +111,7 @@ class LibraryServer {
       std::lock_guard lock(mutex_);
       stopping_ = true;
     }
+    stop_solving_ = true;  // a solve under way ends at its next iteration
     wake_.notify_all();
     worker.join();
     return 0;
@@ -204,6 +217,9 @@ class LibraryServer {
       job.to = *t;
     }
     job.n_max = r.n_max() > 0.0 ? r.n_max() : helix::DEFAULT_N_MAX;  // the library's, published
+    job.deadline = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(options_.solve_timeout));
     {
       std::lock_guard lock(mutex_);
       pending_.push_back(std::move(job));
@@ -239,6 +255,14 @@ class LibraryServer {
         pending_.pop_front();
       }
       const auto start = std::chrono::steady_clock::now();
+      if (start >= job.deadline) {
+        job.late = "not started within the server's time limit of " +
+                   seconds(options_.solve_timeout) +
+                   " (--solve-timeout): it waited behind other requests";
+        std::lock_guard lock(mutex_);
+        solved_.push_back(std::move(job));
+        continue;
+      }
       try {
         if (job.request.request_kind() == helix::PRIMITIVE_REQUEST_KIND_ADD_TRIM) {
           helix::primitives::TrimRequest request;
@@ -259,7 +283,17 @@ class LibraryServer {
           if (job.request.max_grid_elements() > 0) {
             base.max_elements = static_cast<int>(job.request.max_grid_elements());
           }
+          // Polled before every Ceres iteration: the time limit, and shutdown.
+          base.al.stop = [this, deadline = job.deadline] {
+            return stop_solving_ || std::chrono::steady_clock::now() >= deadline;
+          };
           job.maneuver = hb::solve_maneuver_spec(params_, rules, job.from, job.to, base);
+          if (job.maneuver->status == helix::primitives::ManeuverStatus::kStopped &&
+              !stop_solving_) {
+            job.late = "not solved within the server's time limit of " +
+                       seconds(options_.solve_timeout) +
+                       " (--solve-timeout): " + job.maneuver->reason;
+          }
         }
       } catch (const std::exception& error) {
         helix::primitives::TrimSolution failed;
@@ -283,6 +317,13 @@ class LibraryServer {
       done.swap(solved_);
     }
     for (auto& job : done) {
+      if (!job.late.empty()) {
+        health_.set_state(
+            helix::HEALTH_STATE_OK,
+            "request " + std::to_string(job.request.request_id()) + " failed: " + job.late);
+        reply(job.request, helix::PRIMITIVE_REPLY_STATUS_FAILED, helix::library::kNoId, job.late);
+        continue;
+      }
       hb::EditOutcome outcome;
       helix::library::SolverReport report;
       if (job.maneuver) {
@@ -322,6 +363,7 @@ class LibraryServer {
   std::deque<Job> pending_;
   std::deque<Job> solved_;
   bool stopping_ = false;
+  std::atomic<bool> stop_solving_{false};
 };
 
 void declare_options(CLI::App& app, Options& options) {
@@ -335,6 +377,18 @@ void declare_options(CLI::App& app, Options& options) {
       ->check(CLI::ExistingFile);
   app.add_flag("--save", options.save, "Write the library file after every change");
   app.add_option("--threads", options.threads, "Threads for a build (default: one per core)");
+  app.add_option("--solve-timeout", options.solve_timeout,
+                 "Seconds from a request's arrival to its answer; a maneuver not solved by then "
+                 "is answered FAILED")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            const double v = std::strtod(text.c_str(), nullptr);
+            return std::isfinite(v) && v > 0.0
+                       ? std::string()
+                       : std::string("must be a positive number of seconds");
+          },
+          "S > 0"))
+      ->capture_default_str();
 }
 
 int run(Options& options) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -148,6 +149,35 @@ TEST_F(LibraryServer, ServesGrowsAndRefuses) {
 
   server.terminate();
   EXPECT_EQ(server.wait(20s), 0) << server.output();
+}
+
+// Every request is answered within --solve-timeout of its arrival: a maneuver the solver cannot
+// finish by then is stopped and answered FAILED naming the limit, the library stays as it was and
+// the server goes on answering (domain 123).
+TEST_F(LibraryServer, AManeuverNotSolvedWithinTheTimeLimitIsAnsweredFailed) {
+  constexpr int kTimed = 123;
+  Process server({kLibraryServer, "--library", library_, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml", "--solve-timeout", "0.5"},
+                 isolated_dds_env(kTimed));
+  ASSERT_TRUE(server.wait_for_output("serving 'test-trims' revision 1", 30s)) << server.output();
+  int status = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto out = run({"library", "request", "add-maneuver", "--library-id", "test-trims", "--from", "1",
+                  "--to", "2", "--timeout", "120"},
+                 kTimed, &status);
+  const double answered =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(status, 0) << out;
+  EXPECT_NE(out.find("FAILED"), std::string::npos) << out;
+  EXPECT_NE(out.find("not solved within the server's time limit of 0.5 s (--solve-timeout)"),
+            std::string::npos)
+      << out;
+  std::printf("answered FAILED %.2f s after the request (limit 0.5 s)\n", answered);
+  out = run({"library", "request", "add-trim", "--library-id", "test-trims", "--speed", "25",
+             "--name", "level_25", "--timeout", "60"},
+            kTimed, &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("DONE: primitive 4, library revision 2"), std::string::npos) << out;
 }
 
 TEST(LibraryServerBadInput, MissingLibraryWithoutDefinitionIsNamed) {

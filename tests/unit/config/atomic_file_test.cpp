@@ -1,13 +1,18 @@
 // Atomic writes and bounded reads: the bytes come back exactly, a failed write leaves the old
-// file whole and no temporary behind, and a device, a folder or an oversized file is refused
-// before it is read.
+// file whole and no temporary behind, a process killed (SIGKILL) while writing leaves the old
+// file or the new one, and a device, a folder or an oversized file is refused before it is read.
 #include "config/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace {
 
@@ -44,6 +49,41 @@ TEST(AtomicFile, BytesComeBackExactlyAndReplaceTheOld) {
   EXPECT_EQ(read_binary_file(path, 100000), second);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
       << "a temporary file was left behind";
+  fs::remove_all(dir);
+}
+
+// What `helix-library-server --save` relies on: a child rewrites the file in a loop, alternately
+// with two contents of different sizes, and is killed with SIGKILL at 40 moments spread over a
+// write; each time the file is exactly one of the two. Some kills land with a temporary file
+// present, i.e. in the middle of a write.
+TEST(AtomicFile, AKillDuringAWriteLeavesTheOldOrTheNewFile) {
+  const fs::path dir = fresh_dir("kill");
+  const std::string path = (dir / "library.helixlib").string();
+  const std::vector<std::uint8_t> a(3u << 20, 'a');
+  const std::vector<std::uint8_t> b(2u << 20, 'b');
+  write_file_atomically(path, a);
+  int mid_write = 0;
+  for (int i = 0; i < 40; ++i) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (int k = 0;; ++k) write_file_atomically(path, k % 2 == 0 ? b : a);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500 + 700 * i));
+    ASSERT_EQ(::kill(child, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    const auto bytes = read_binary_file(path, 4u << 20);
+    EXPECT_TRUE(bytes == a || bytes == b) << "kill " << i << ": " << bytes.size() << " bytes";
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().string() != path) {
+        ++mid_write;
+        fs::remove(entry.path());  // the temporary of the killed write: garbage, not the file
+      }
+    }
+  }
+  EXPECT_GT(mid_write, 0) << "no kill landed during a write: the test did not test";
+  std::printf("%d of 40 kills landed during a write\n", mid_write);
   fs::remove_all(dir);
 }
 

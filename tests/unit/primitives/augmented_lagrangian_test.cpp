@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "primitives/augmented_lagrangian.hpp"
 
@@ -62,6 +63,37 @@ TEST(AugmentedLagrangian, EqualityMeetsTheClosedForm) {
   EXPECT_NEAR(x, 1.0, 1e-8);
   EXPECT_NEAR(y, 0.0, 1e-8);
   EXPECT_LE(r.optimality, 1e-8);
+}
+
+// The caller's stop request ends the solve at once, with the variables where Ceres left them
+// and the reason; a request that never comes changes nothing (the same closed form).
+TEST(AugmentedLagrangian, AStopRequestEndsTheSolveAndNamesIt) {
+  double x = 0.0;
+  double y = 0.0;
+  ceres::Problem problem;
+  problem.AddResidualBlock(pull(2.0), nullptr, &x);
+  problem.AddResidualBlock(pull(1.0), nullptr, &y);
+  AugmentedLagrangian al(&problem);
+  al.add_equality(sum_minus_one(), {&x, &y});
+  AlOptions o;
+  o.constraint_tolerance = 1e-10;
+  o.optimality_tolerance = 1e-8;
+  int polls = 0;
+  o.stop = [&polls] { return ++polls > 0; };
+  const AlResult stopped = al.solve(o, dense());
+  EXPECT_EQ(stopped.status, AlResult::Status::kStopped);
+  EXPECT_EQ(stopped.outer_iterations, 1);
+  EXPECT_NE(stopped.reason.find("stopped by the caller in outer iteration 1"), std::string::npos)
+      << stopped.reason;
+  EXPECT_GT(std::abs(x + y - 1.0), 1e-3);  // not the solution: the solve was cut short
+
+  x = 0.0;
+  y = 0.0;
+  o.stop = [] { return false; };
+  const AlResult r = al.solve(o, dense());
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(x, 1.0, 1e-8);
+  EXPECT_NEAR(y, 0.0, 1e-8);
 }
 
 // The KKT residual with least-squares multipliers at a feasible, non-optimal point:

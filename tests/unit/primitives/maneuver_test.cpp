@@ -146,6 +146,23 @@ TEST(Maneuver, LoadFactorLimitBelowAnEndTrimIsRefused) {
   EXPECT_NE(s.reason.find("load factor"), std::string::npos) << s.reason;
 }
 
+// A stop request (a service's time limit) ends the refinement on the grid it is solving: no
+// answer, status kStopped with the reason, nothing verified; its polls are bounded.
+TEST(Maneuver, AStopRequestEndsTheSolveWithoutAnAnswer) {
+  ManeuverOptions o = coarse();
+  int polls = 0;
+  o.al.stop = [&polls] { return ++polls > 20; };
+  const ManeuverSolution s = solve_maneuver(lynx(), level30(), turn30(), o);
+  EXPECT_EQ(s.status, ManeuverStatus::kStopped);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.reason.find("stopped by the caller"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("-element grid"), std::string::npos) << s.reason;
+  EXPECT_FALSE(s.maneuver.report.converged);
+  EXPECT_FALSE(s.maneuver.verification.passed);
+  EXPECT_LE(s.levels.size(), 2u);
+  EXPECT_LE(polls, 22);  // polled once more per Ceres solve after the stop, no further work
+}
+
 TEST(Maneuver, RefiningTheGridReducesTheTranscriptionError) {
   // CVODE (independent of the collocation) re-simulates the solved controls: the end-state
   // position error must shrink from the 4- to the 8-element solution.
