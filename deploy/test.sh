@@ -16,10 +16,14 @@ export ROS_DISCOVERY_SERVER=
 # suite kills on purpose): removed before and after the suite; segments in use are kept.
 shm_clean() { fastdds shm clean >/dev/null 2>&1 || true; }
 
+# Both return ctest's status: `set -e` does not apply inside a function called from `&&`, so a
+# failed test must be returned, not left to stop the script (it once let a red suite pass).
 suite() {
+  local status=0
   shm_clean
-  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600
+  ctest --test-dir "$BUILD" --output-on-failure -j"$(nproc)" --timeout 600 || status=$?
   shm_clean
+  return "$status"
 }
 
 # Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
@@ -31,10 +35,10 @@ sanitize() {
   cmake -S "$ROOT" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DHELIX_SANITIZE=address,undefined \
     -DHELIX_CLANG_TIDY=OFF >/dev/null
-  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests
+  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests || return
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L unit \
-    -E "$SANITIZE_EXCLUDE"
+    -E "$SANITIZE_EXCLUDE" || return
 }
 
 case "${1:-}" in

@@ -180,9 +180,11 @@ TEST(SmootherService, MoreVehiclesThanItsLimitAreAnsweredNotFatal) {
                 isolated_dds_env(kDomain));
   EXPECT_EQ(again.wait(30s), 0) << again.output();
   EXPECT_NE(again.output().find("status ACCEPTED"), std::string::npos) << again.output();
-  Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx-1-64", "--timeout-ms", "10000"},
+  // A correctness check, not a speed one: the budget is generous for a loaded machine (10 s once
+  // ran out under the full suite).
+  Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx-1-64", "--timeout-ms", "30000"},
                isolated_dds_env(kDomain));
-  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_EQ(late.wait(40s), 0) << late.output();
   EXPECT_NE(late.output().find("plan of lynx-1-64: request 64 of helix_path_client"),
             std::string::npos)
       << late.output();
@@ -209,7 +211,7 @@ TEST(SmootherService, EveryRequestIsAnsweredAndARejectionKeepsThePlan) {
   EXPECT_NE(rejected.output().find("status REJECTED"), std::string::npos) << rejected.output();
   Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx-1", "--timeout-ms", "10000"},
                isolated_dds_env(kDomain));
-  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_EQ(late.wait(40s), 0) << late.output();
   EXPECT_NE(late.output().find("plan of lynx-1: request 200 of helix_path_client"),
             std::string::npos)
       << late.output();
@@ -247,7 +249,7 @@ TEST(SmootherService, AStoredPlanOutlivesAKill9) {
       << rig.smoother->output();
   Process late({kDdsProbe, "read-plan", "--vehicle-id", "lynx/7", "--timeout-ms", "10000"},
                isolated_dds_env(kDomain));
-  EXPECT_EQ(late.wait(20s), 0) << late.output();
+  EXPECT_EQ(late.wait(40s), 0) << late.output();
   EXPECT_NE(late.output().find("plan of lynx/7: request 7 of helix_path_client, 1251 samples"),
             std::string::npos)
       << late.output();

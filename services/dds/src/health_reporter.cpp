@@ -49,6 +49,9 @@ HealthReporter::~HealthReporter() {
   }
   wake_.notify_all();
   thread_.join();
+  // The STOPPING beat must reach the monitors before the writer goes, or a service that stopped
+  // in order is reported LOST (seen under CI load): wait for its acknowledgements, bounded.
+  static_cast<void>(writer_.wait_for_acknowledgments(std::chrono::milliseconds(500)));
 }
 
 void HealthReporter::set_state(helix::HealthState state, std::string last_error) {

@@ -1,6 +1,7 @@
 // The heartbeat every service publishes on TOPIC_HEALTH (idl/health.idl): a
 // background thread sends one Health sample per period; the service only sets
-// its state and last error. The last beat before destruction says STOPPING.
+// its state and last error. The last beat before destruction says STOPPING, and the
+// destructor waits (at most 500 ms) until the readers have acknowledged it.
 #pragma once
 
 #include <chrono>
