@@ -105,9 +105,12 @@ class YamlFields {
     return value;
   }
 
-  // A text (a YAML scalar): "expected a text, got a list or a map" (yaml-cpp alone would say
-  // "bad conversion", naming neither the file nor the field).
+  // A text (a YAML scalar): "empty" for a key without a value, "expected a text, got a list or a
+  // map" (yaml-cpp alone would say "bad conversion", naming neither the file nor the field).
   std::string text(const YAML::Node& node, const std::string& field) const {
+    if (node.IsNull()) {
+      fail(field, "empty (expected a text)");
+    }
     if (!node.IsScalar()) {
       fail(field, "expected a text, got a list or a map");
     }

@@ -142,12 +142,12 @@ class Reader : public config::YamlFields<VehicleFileError> {
     if (!q) fail(p, "missing field");
     if (!q.IsMap()) fail(p, "expected {value, unit, source}");
     check_keys(q, p, {"value", "unit", "source"});
-    if (q["source"].as<std::string>("").empty()) fail(p + ".source", "empty source");
+    if (text(q["source"], p + ".source").empty()) fail(p + ".source", "empty source");
     return q;
   }
 
   double factor(const YAML::Node& q, const std::string& p, Kind kind) const {
-    const std::string unit = q["unit"].as<std::string>("");
+    const std::string unit = text(q["unit"], p + ".unit");
     const auto& units = units_of(kind);
     const auto it = units.find(unit);
     if (it == units.end()) {
@@ -366,7 +366,7 @@ VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& ori
                 {"name", "description", "mass", "inertia", "main_rotor", "tail_rotor", "fuselage",
                  "tailplane", "fin", "downwash", "engines", "controls"});
   VehicleParams p;
-  p.name = root["name"].as<std::string>("");
+  p.name = rd.text(root["name"], "name");
   if (p.name.empty()) rd.fail("name", "empty name");
   try {
     read_mass(rd, root, p);

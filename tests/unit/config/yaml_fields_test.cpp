@@ -65,6 +65,8 @@ TEST(YamlFields, Texts) {
             "m.yaml: name: expected a text, got a list or a map");
   EXPECT_EQ(error_of([&] { f.text(YAML::Load("{a: 1}"), "name"); }),
             "m.yaml: name: expected a text, got a list or a map");
+  EXPECT_EQ(error_of([&] { f.text(YAML::Load("name:")["name"], "name"); }),
+            "m.yaml: name: empty (expected a text)");
 }
 
 TEST(YamlFields, Numbers) {

@@ -111,6 +111,14 @@ TEST(VehicleFile, BadFilesNameTheField) {
                "tail_rotor.radius.value", "not a number");
   expect_error([](YAML::Node& r) { r["fin"]["area"].remove("source"); }, "fin.area.source",
                "missing field");
+  // Defect 8: a list where a text belongs read as "" and was reported as an empty source or an
+  // unknown unit ''.
+  expect_error([](YAML::Node& r) { r["fin"]["area"]["source"] = YAML::Load("[a, b]"); },
+               "fin.area.source", "expected a text, got a list or a map");
+  expect_error([](YAML::Node& r) { r["mass"]["unit"] = YAML::Load("{kg: 1}"); }, "mass.unit",
+               "expected a text, got a list or a map");
+  expect_error([](YAML::Node& r) { r["name"] = YAML::Load("[lynx]"); }, "name",
+               "expected a text, got a list or a map");
   expect_error([](YAML::Node& r) { r["main_rotor"]["blades"]["value"] = 3.5; }, "main_rotor.blades",
                "whole number");
   expect_error([](YAML::Node& r) { r["controls"]["b1"]["max"]["value"] = -1.0; }, "controls.b1",
