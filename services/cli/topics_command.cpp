@@ -1,5 +1,4 @@
 // `helix topics`: the topic contract as a table or JSON, from the DDS layer's catalog.
-#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,22 +11,13 @@ namespace helix::cli {
 
 namespace {
 // "a b c" -> ["a", "b", "c"]: the catalog's identities, one JSON string each.
-nlohmann::json identities(std::string_view list) {
-  nlohmann::json out = nlohmann::json::array();
-  std::size_t at = 0;
-  while (at < list.size()) {
-    const std::size_t end = std::min(list.find(' ', at), list.size());
-    if (end > at) out.push_back(std::string(list.substr(at, end - at)));
-    at = end + 1;
-  }
-  return out;
-}
+nlohmann::json identities(std::string_view list) { return helix::dds::identities_of(list); }
 
 // "a b c" -> "a, b, c" for the table.
 std::string joined(std::string_view list) {
   std::string out;
-  for (const auto& name : identities(list)) {
-    out += (out.empty() ? "" : ", ") + name.get<std::string>();
+  for (const auto& name : helix::dds::identities_of(list)) {
+    out += (out.empty() ? "" : ", ") + name;
   }
   return out;
 }

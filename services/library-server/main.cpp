@@ -60,11 +60,13 @@ struct Job {
   std::string late;  // why it was answered FAILED for the time limit, "" when it was not
 };
 
-std::string seconds(double s) {
+std::string number(double v) {
   std::ostringstream out;
-  out << s << " s";
+  out << v;
   return out.str();
 }
+
+std::string seconds(double s) { return number(s) + " s"; }
 
 helix::PrimitiveReplyStatus to_reply_status(Status s) {
   switch (s) {
@@ -147,17 +149,12 @@ class LibraryServer {
     const auto refused = [](const std::string& what) {
       return hb::EditOutcome{Status::kRejected, helix::library::kNoId, what};
     };
-    const auto num = [](double v) {
-      std::ostringstream out;
-      out << v;
-      return out.str();
-    };
     if (std::isnan(r.n_max()) || std::isinf(r.n_max()) || (r.n_max() > 0.0 && r.n_max() <= 1.0)) {
-      return refused("n_max " + num(r.n_max()) +
+      return refused("n_max " + number(r.n_max()) +
                      ": must be a load factor > 1, or <= 0 for the library's");
     }
     if (!std::isfinite(r.duration_guess())) {
-      return refused("duration_guess " + num(r.duration_guess()) +
+      return refused("duration_guess " + number(r.duration_guess()) +
                      ": must be finite (s), or <= 0 for the server's");
     }
     const auto most =

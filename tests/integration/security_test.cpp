@@ -69,14 +69,8 @@ std::vector<std::string> catalog_identities() {
   std::vector<std::string> out;
   for (const auto& t : hd::topic_catalog()) {
     for (std::string_view list : {t.writers, t.readers}) {
-      std::size_t at = 0;
-      while (at < list.size()) {
-        const std::size_t end = std::min(list.find(' ', at), list.size());
-        const std::string name(list.substr(at, end - at));
-        if (!name.empty() && std::find(out.begin(), out.end(), name) == out.end()) {
-          out.push_back(name);
-        }
-        at = end + 1;
+      for (const std::string& name : hd::identities_of(list)) {
+        if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
       }
     }
   }
@@ -84,7 +78,8 @@ std::vector<std::string> catalog_identities() {
 }
 
 bool lists(std::string_view list, const std::string& identity) {
-  return (" " + std::string(list) + " ").find(" " + identity + " ") != std::string::npos;
+  const auto names = hd::identities_of(list);
+  return std::find(names.begin(), names.end(), identity) != names.end();
 }
 
 class Security : public ::testing::Test {

@@ -45,20 +45,23 @@ Bio open_file(const std::string& path, const char* role) {
   return bio;
 }
 
+// What was written to a memory BIO.
+std::string text_in(BIO* memory) {
+  char* data = nullptr;
+  const long n = BIO_get_mem_data(memory, &data);
+  return std::string(data, static_cast<std::size_t>(n));
+}
+
 std::string text_of(const ASN1_TIME* time) {
   Bio out(BIO_new(BIO_s_mem()));
   ASN1_TIME_print(out.get(), time);
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return text_in(out.get());
 }
 
 std::string subject_of(X509* cert) {
   Bio out(BIO_new(BIO_s_mem()));
   X509_NAME_print_ex(out.get(), X509_get_subject_name(cert), 0, XN_FLAG_RFC2253);
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return text_in(out.get());
 }
 
 // A certificate from a PEM file, in force now.
@@ -103,9 +106,7 @@ std::string verified_document(X509_STORE* store, const std::string& path, const 
     fail(std::string(role) + " " + in_quotes(path) + " is not signed by the permissions CA " +
          in_quotes(ca));
   }
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return text_in(out.get());
 }
 
 // "CN=a, O=b" and "CN=a,O=b" name the same subject (Fast DDS compares trimmed components).

@@ -1,5 +1,6 @@
 #include "helix_dds/topic_catalog.hpp"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -66,6 +67,17 @@ const std::array<TopicInfo, 18> kCatalog{{
 }  // namespace
 
 std::span<const TopicInfo> topic_catalog() { return kCatalog; }
+
+std::vector<std::string> identities_of(std::string_view list) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at < list.size()) {
+    const std::size_t end = std::min(list.find(' ', at), list.size());
+    if (end > at) out.emplace_back(list.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
 
 const TopicInfo& topic_info(std::string_view name) {
   for (const auto& info : topic_catalog()) {

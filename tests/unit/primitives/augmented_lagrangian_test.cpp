@@ -47,17 +47,24 @@ ceres::Solver::Options dense() {
 }
 
 // min 1/2 (x-2)^2 + 1/2 (y-1)^2 s.t. x + y = 1: x = 1, y = 0, lambda = 1.
-TEST(AugmentedLagrangian, EqualityMeetsTheClosedForm) {
+struct EqualityProblem {
   double x = 0.0;
   double y = 0.0;
   ceres::Problem problem;
-  problem.AddResidualBlock(pull(2.0), nullptr, &x);
-  problem.AddResidualBlock(pull(1.0), nullptr, &y);
-  AugmentedLagrangian al(&problem);
-  al.add_equality(sum_minus_one(), {&x, &y});
+  AugmentedLagrangian al{&problem};
   AlOptions o;
-  o.constraint_tolerance = 1e-10;
-  o.optimality_tolerance = 1e-8;
+  EqualityProblem() {
+    problem.AddResidualBlock(pull(2.0), nullptr, &x);
+    problem.AddResidualBlock(pull(1.0), nullptr, &y);
+    al.add_equality(sum_minus_one(), {&x, &y});
+    o.constraint_tolerance = 1e-10;
+    o.optimality_tolerance = 1e-8;
+  }
+};
+
+TEST(AugmentedLagrangian, EqualityMeetsTheClosedForm) {
+  EqualityProblem p;
+  auto& [x, y, problem, al, o] = p;
   const AlResult r = al.solve(o, dense());
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_NEAR(x, 1.0, 1e-8);
@@ -68,16 +75,8 @@ TEST(AugmentedLagrangian, EqualityMeetsTheClosedForm) {
 // The caller's stop request ends the solve at once, with the variables where Ceres left them
 // and the reason; a request that never comes changes nothing (the same closed form).
 TEST(AugmentedLagrangian, AStopRequestEndsTheSolveAndNamesIt) {
-  double x = 0.0;
-  double y = 0.0;
-  ceres::Problem problem;
-  problem.AddResidualBlock(pull(2.0), nullptr, &x);
-  problem.AddResidualBlock(pull(1.0), nullptr, &y);
-  AugmentedLagrangian al(&problem);
-  al.add_equality(sum_minus_one(), {&x, &y});
-  AlOptions o;
-  o.constraint_tolerance = 1e-10;
-  o.optimality_tolerance = 1e-8;
+  EqualityProblem p;
+  auto& [x, y, problem, al, o] = p;
   int polls = 0;
   o.stop = [&polls] { return ++polls > 0; };
   const AlResult stopped = al.solve(o, dense());

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "helix_dds/qos_profiles.hpp"
 
@@ -22,6 +24,9 @@ struct TopicInfo {
 inline constexpr std::string_view kPingTopic = "helix/ping";
 
 std::span<const TopicInfo> topic_catalog();
+
+// The identities of a writers/readers list: "a b c" -> {"a", "b", "c"}.
+std::vector<std::string> identities_of(std::string_view list);
 
 // The catalog entry of `name`; throws DdsError naming the topic when unknown.
 const TopicInfo& topic_info(std::string_view name);
