@@ -5,13 +5,22 @@
 //     field with the expected one; exit 0 when identical, 2 when different, 3 on timeout.
 //   read-plan --vehicle-id V [--timeout-ms T]: join late and print the vehicle's current plan,
 //     "plan of V: request R of Q, S samples"; exit 3 when none arrives within T ms.
+//   write-malformed --vehicle-id V [--hold-ms T]: publish on helix/path_request a PathRequest
+//     whose bytes are not a sample (the hover_at_start boolean byte is 2), print "written" once
+//     a reader matched and acknowledged it, keep the writer T ms.
 // Domain id, QoS file and security folder come from the DDS layer's usual sources
 // (HELIX_DOMAIN_ID, HELIX_QOS_FILE, HELIX_SECURITY_DIR); --identity NAME is the security identity,
 // --participant-profile P the participant profile (e.g. helix.participant.udp).
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "helix_dds/cdr.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/environment.hpp"
 #include "helix_dds/shutdown.hpp"
@@ -84,6 +93,81 @@ int read_plan(const std::string& vehicle_id, long timeout_ms) {
   return 3;
 }
 
+// A type that writes the bytes it is given as they are, under the type name and key of
+// `PubSubType` (so it matches the contract's readers): a peer that sends malformed samples.
+template <class PubSubType>
+class RawBytesType final : public eprosima::fastdds::dds::TopicDataType {
+ public:
+  using Bytes = std::vector<std::uint8_t>;
+  explicit RawBytesType(const typename PubSubType::type& key_of) : key_of_(key_of) {
+    setName(real_.getName());
+    m_typeSize = real_.m_typeSize;
+    m_isGetKeyDefined = real_.m_isGetKeyDefined;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto& bytes = *static_cast<const Bytes*>(data);
+    if (bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, bytes.data(), bytes.size());
+    payload->length = static_cast<std::uint32_t>(bytes.size());
+    payload->encapsulation = CDR_LE;
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override {
+    return false;
+  }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] { return static_cast<std::uint32_t>(static_cast<Bytes*>(data)->size()); };
+  }
+  void* createData() override { return new Bytes(); }
+  void deleteData(void* data) override { delete static_cast<Bytes*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool md5) override {
+    return real_.getKey(&key_of_, handle, md5);
+  }
+
+ private:
+  PubSubType real_;
+  typename PubSubType::type key_of_;
+};
+
+int write_malformed(const std::string& vehicle_id, long hold_ms) {
+  helix::PathRequest request;
+  request.schema_version(helix::SCHEMA_VERSION);
+  request.vehicle_id(vehicle_id);
+  request.requester("helix_dds_probe");
+  request.request_id(1);
+  std::vector<std::uint8_t> with_false;
+  std::vector<std::uint8_t> bytes;
+  request.hover_at_start(false);
+  helix::dds::encode<helix::PathRequestPubSubType>(request, with_false);
+  request.hover_at_start(true);
+  helix::dds::encode<helix::PathRequestPubSubType>(request, bytes);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    if (bytes[i] != with_false[i]) bytes[i] = 2;  // hover_at_start: neither false nor true
+  }
+  helix::dds::Participant participant(options("helix_dds_probe.malformed"));
+  eprosima::fastdds::dds::TypeSupport type(new RawBytesType<helix::PathRequestPubSubType>(request));
+  type->auto_fill_type_information(false);
+  auto& topic = participant.topic_for(std::string(helix::TOPIC_PATH_REQUEST), type);
+  const auto profile = helix::dds::writer_profile(
+      helix::dds::topic_info(helix::TOPIC_PATH_REQUEST).topic_class);
+  auto* writer = participant.publisher().create_datawriter(&topic, participant.writer_qos(profile));
+  if (writer == nullptr) throw helix::dds::DdsError("could not create the malformed writer");
+  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (writer->get_publication_matched_status(matched) ==
+             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
+         matched.current_count == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (matched.current_count == 0) throw helix::dds::DdsError("no reader of helix/path_request");
+  if (!writer->write(&bytes)) throw helix::dds::DdsError("write of the malformed sample failed");
+  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  std::cout << "written a malformed PathRequest of " << bytes.size() << " bytes" << std::endl;
+  helix::dds::wait_for_shutdown(std::chrono::milliseconds(hold_ms));
+  participant.publisher().delete_datawriter(writer);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,7 +175,7 @@ int main(int argc, char** argv) {
   try {
     if (argc < 2) {
       throw helix::dds::DdsError(
-          "usage: helix_dds_probe write-trajectory|read-trajectory|read-plan ...");
+          "usage: helix_dds_probe write-trajectory|read-trajectory|read-plan|write-malformed ...");
     }
     const std::string mode = argv[1];
     std::size_t points = 2000;
@@ -121,6 +205,9 @@ int main(int argc, char** argv) {
     }
     if (mode == "read-plan") {
       return read_plan(vehicle_id, ms);
+    }
+    if (mode == "write-malformed") {
+      return write_malformed(vehicle_id, ms);
     }
     throw helix::dds::DdsError("unknown mode " + mode);
   } catch (const std::exception& e) {

@@ -217,6 +217,25 @@ TEST(SmootherService, EveryRequestIsAnsweredAndARejectionKeepsThePlan) {
       << late.output();
 }
 
+// Defect found by fuzzing the contract's types: a sample whose bytes are not a sample (here a
+// boolean byte 2) made fastcdr throw out of Fast DDS's take, and the smoother exited on the first
+// one any peer sent. The DDS layer now drops it (CheckedType) and the smoother keeps serving.
+TEST(SmootherService, AMalformedRequestIsDroppedAndTheNextOneAnswered) {
+  constexpr int kDomain = 141;
+  KinematicSmoother rig(kDomain);
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  Process malformed({kDdsProbe, "write-malformed", "--vehicle-id", "lynx-1", "--hold-ms", "500"},
+                    isolated_dds_env(kDomain));
+  EXPECT_EQ(malformed.wait(40s), 0) << malformed.output();
+  EXPECT_NE(malformed.output().find("written a malformed PathRequest"), std::string::npos)
+      << malformed.output();
+  Process good({kPathClient, "--request-id", "2", "--waypoints", kShortPath, "--speeds", "20"},
+               isolated_dds_env(kDomain));
+  EXPECT_EQ(good.wait(30s), 0) << good.output() << rig.smoother->output();
+  EXPECT_NE(good.output().find("status ACCEPTED"), std::string::npos)
+      << good.output() << rig.smoother->output();
+}  // the rig's destructor checks that the smoother then stops in order, exit status 0
+
 // Defect: TRANSIENT_LOCAL dies with its writer, so after a smoother restart a late subscriber
 // got no plan at all. With --plan-store the accepted plan is kept on disk and republished: kill
 // -9, restart, and a late joiner gets the last accepted plan; without a store it gets none.

@@ -16,6 +16,22 @@
 
 namespace helix::dds {
 
+// The fastddsgen type with a deserialize that never throws: fastcdr throws on bytes that are
+// not a sample (a boolean byte other than 0 or 1 raises BadParamException, which the generated
+// code does not catch), and Fast DDS 2.9 lets the exception out of take_next_sample, so one
+// malformed sample from any peer stopped the service that read it. Such a sample is dropped.
+template <class PubSubType>
+class CheckedType final : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return PubSubType::deserialize(payload, data);
+    } catch (...) {
+      return false;
+    }
+  }
+};
+
 struct ParticipantOptions {
   int domain_id = 0;                                       // 0..232, see environment.hpp
   std::string qos_file;                                    // XML profiles (must exist)
@@ -41,13 +57,17 @@ class Participant {
   const std::string& security_identity() const { return security_identity_; }
   eprosima::fastdds::dds::DomainParticipant& native() { return *participant_; }
 
-  // Registers `PubSubType` once (TYPE_INFORMATION off for other vendors, trap 3)
-  // and returns the topic `name`, created on first use.
+  // Registers `PubSubType` once (TYPE_INFORMATION off for other vendors, trap 3; malformed
+  // samples dropped, CheckedType) and returns the topic `name`, created on first use.
   template <class PubSubType>
   eprosima::fastdds::dds::Topic& topic(const std::string& name) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    eprosima::fastdds::dds::TypeSupport type(new CheckedType<PubSubType>());
     return topic_for(name, type);
   }
+
+  // The topic `name` of a type the caller made (a test's raw bytes, say), registered once.
+  eprosima::fastdds::dds::Topic& topic_for(const std::string& name,
+                                           const eprosima::fastdds::dds::TypeSupport& type);
 
   eprosima::fastdds::dds::Publisher& publisher();
   eprosima::fastdds::dds::Subscriber& subscriber();
@@ -57,9 +77,6 @@ class Participant {
   eprosima::fastdds::dds::DataReaderQos reader_qos(const std::string& profile);
 
  private:
-  eprosima::fastdds::dds::Topic& topic_for(const std::string& name,
-                                           const eprosima::fastdds::dds::TypeSupport& type);
-
   int domain_id_;
   std::string qos_file_;
   std::string security_identity_;
