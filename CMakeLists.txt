@@ -24,6 +24,18 @@ if(HELIX_SANITIZE)
   add_link_options(-fsanitize=${HELIX_SANITIZE})
 endif()
 
+# libFuzzer harnesses (tests/fuzz) in place of the tests: clang only; every target instrumented
+# for coverage and built with the address and undefined-behaviour sanitizers.
+option(HELIX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang) instead of the tests" OFF)
+if(HELIX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HELIX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs the whole suite (unit, integration, format, clang-tidy, house rules) with ctest on the
-# build made by deploy/setup.sh, then the sanitizer pass. Every DDS test isolates itself on its
-# own domain id, so the suite runs in parallel.
-#   deploy/test.sh               the suite, then the sanitizer pass (what CI runs)
+# build made by deploy/setup.sh, then the sanitizer pass and the fuzz pass. Every DDS test
+# isolates itself on its own domain id, so the suite runs in parallel.
+#   deploy/test.sh               the suite, the sanitizer pass, the fuzz pass (what CI runs)
 #   deploy/test.sh --suite       the suite only
 #   deploy/test.sh --sanitize    the sanitizer pass only: build-asan with the address and
 #                                undefined-behaviour sanitizers (-O1, line tables), its unit tests
+#   deploy/test.sh --fuzz [S]    the fuzz pass only: build-fuzz (clang, libFuzzer, ASan + UBSan),
+#                                each harness of tests/fuzz for S seconds (default 10)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -41,9 +43,20 @@ sanitize() {
     -E "$SANITIZE_EXCLUDE" || return
 }
 
+# Every harness from its seeds and regressions, then S seconds of new inputs (ctest -L fuzz).
+fuzz() {
+  local build="$ROOT/build-fuzz" seconds="${1:-10}"
+  cmake -S "$ROOT" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
+    -DHELIX_FUZZ=ON -DHELIX_FUZZ_SECONDS="$seconds" -DHELIX_CLANG_TIDY=OFF >/dev/null
+  cmake --build "$build" -j"$(nproc)" --target helix_fuzzers || return
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -L fuzz || return
+}
+
 case "${1:-}" in
   --suite) suite ;;
   --sanitize) sanitize ;;
-  "") suite && sanitize ;;
-  *) echo "usage: deploy/test.sh [--suite|--sanitize]" >&2; exit 2 ;;
+  --fuzz) fuzz "${2:-10}" ;;
+  "") suite && sanitize && fuzz 10 ;;
+  *) echo "usage: deploy/test.sh [--suite|--sanitize|--fuzz [SECONDS]]" >&2; exit 2 ;;
 esac

@@ -1,3 +1,9 @@
+# A fuzzing build (HELIX_FUZZ, clang) holds the libFuzzer harnesses and nothing else.
+if(HELIX_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 include(GoogleTest)
 
 add_library(helix_test_support STATIC support/process.cpp)

@@ -78,12 +78,7 @@ ManeuverRule parse_rule(const Fields& f, const std::string& text, const std::str
 LibraryDefinition parse_definition(const std::string& yaml_text, const std::string& origin,
                                    const std::string& base_dir) {
   const Fields f(origin);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    f.fail("line " + std::to_string(e.mark.line + 1), e.msg);
-  }
+  const YAML::Node root = f.parse(yaml_text, "not valid YAML");
   check_keys(
       f, root,
       {"library_id", "vehicle", "n_max", "turn_n_max", "zero_track_change", "zero_altitude_change",

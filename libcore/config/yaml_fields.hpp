@@ -50,7 +50,9 @@ class YamlFields {
 
   // The document of `text`; Error("<origin>: <problem>: <yaml-cpp's message>") when it is not
   // valid YAML, Error("<origin>: <path.key>: duplicate key") when a map anywhere in it holds a
-  // key twice (yaml-cpp keeps both and a look-up finds the first: the second would be ignored).
+  // key twice (yaml-cpp keeps both and a look-up finds the first: the second would be ignored),
+  // Error("<origin>: <path>.?: a key that is not a name ...") for a key that is not a scalar (it
+  // threw yaml-cpp's "bad conversion" out of every loader: found by fuzzing).
   YAML::Node parse(const std::string& text, const std::string& problem) const {
     YAML::Node root;
     try {
@@ -148,7 +150,10 @@ class YamlFields {
     } else if (node.IsMap()) {
       std::vector<std::string> seen;
       for (const auto& entry : node) {
-        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "(complex key)";
+        if (!entry.first.IsScalar()) {  // `? [a, b]: 1`, `? {a: 1}: 2`, `: 3` (a null key)
+          fail(join(path, "?"), "a key that is not a name (a list, a map or nothing)");
+        }
+        const std::string key = entry.first.Scalar();
         if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
           fail(join(path, key), "duplicate key");
         }

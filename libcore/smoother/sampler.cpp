@@ -122,7 +122,10 @@ long sample_plan(std::span<const PlannedPrimitive> primitives, double period, do
   if (primitives.empty()) return 0;
   const PlannedPrimitive& last = primitives.back();
   const double end = last.start_time + last.duration;
-  const long grid = static_cast<long>(std::floor(end / period + 1e-9));
+  const double slots = std::floor(end / period + 1e-9);
+  if (!(slots + 2.0 <= static_cast<double>(out.size()))) return -1;  // also inf and NaN (a
+  // period of 5e-320 s made the cast to long undefined: found by fuzzing)
+  const long grid = static_cast<long>(slots);
   const bool extra = end - grid * period > 1e-9;
   const long count = grid + 1 + (extra ? 1 : 0);
   if (count > static_cast<long>(out.size())) return -1;

@@ -29,6 +29,7 @@
 #include "libraryPubSubTypes.h"
 #include "library_convert.hpp"
 #include "library_runner.hpp"
+#include "request_check.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace {
@@ -143,29 +144,6 @@ class LibraryServer {
     reply_writer_.write(out);
   }
 
-  // n_max and duration_guess: a number, or <= 0 for the default (a NaN is not a default);
-  // max_grid_elements within the refinement's largest grid, or 0 for the default.
-  static hb::EditOutcome maneuver_options_problem(const helix::PrimitiveRequest& r) {
-    const auto refused = [](const std::string& what) {
-      return hb::EditOutcome{Status::kRejected, helix::library::kNoId, what};
-    };
-    if (std::isnan(r.n_max()) || std::isinf(r.n_max()) || (r.n_max() > 0.0 && r.n_max() <= 1.0)) {
-      return refused("n_max " + number(r.n_max()) +
-                     ": must be a load factor > 1, or <= 0 for the library's");
-    }
-    if (!std::isfinite(r.duration_guess())) {
-      return refused("duration_guess " + number(r.duration_guess()) +
-                     ": must be finite (s), or <= 0 for the server's");
-    }
-    const auto most =
-        static_cast<std::uint32_t>(helix::primitives::ManeuverOptions{}.max_elements_verification);
-    if (r.max_grid_elements() == 1 || r.max_grid_elements() > most) {
-      return refused("max_grid_elements " + std::to_string(r.max_grid_elements()) +
-                     ": must be in 2.." + std::to_string(most) + ", or 0 for the server's");
-    }
-    return hb::EditOutcome{Status::kDone, helix::library::kNoId, ""};
-  }
-
   // Validates on the main thread; solving goes to the worker, edits are applied at once.
   void accept(const helix::PrimitiveRequest& r) {
     if (r.schema_version() != helix::SCHEMA_VERSION) {
@@ -177,29 +155,15 @@ class LibraryServer {
     if (r.library_id().to_string() != library_.library_id) {
       return;  // another server's library (keyed topic): not ours to answer
     }
-    hb::EditOutcome check;
-    switch (r.request_kind()) {
-      case helix::PRIMITIVE_REQUEST_KIND_ADD_TRIM:
-        check = hb::check_add_trim(library_, r.name().to_string(),
-                                   helix::convert::from_idl(r.condition()));
-        break;
-      case helix::PRIMITIVE_REQUEST_KIND_ADD_MANEUVER:
-        check = maneuver_options_problem(r);
-        if (check.status == Status::kDone) {
-          check = hb::check_add_maneuver(library_, r.from_trim_id(), r.to_trim_id());
-        }
-        break;
-      case helix::PRIMITIVE_REQUEST_KIND_REMOVE_TRIM:
-        apply_now(r, hb::remove_trim(library_, r.primitive_id()));
-        return;
-      case helix::PRIMITIVE_REQUEST_KIND_REMOVE_MANEUVER:
-        apply_now(r, hb::remove_maneuver(library_, r.primitive_id()));
-        return;
-      default:
-        reply(r, helix::PRIMITIVE_REPLY_STATUS_REJECTED, helix::library::kNoId,
-              "unknown request kind " + std::to_string(static_cast<int>(r.request_kind())));
-        return;
+    if (r.request_kind() == helix::PRIMITIVE_REQUEST_KIND_REMOVE_TRIM) {
+      apply_now(r, hb::remove_trim(library_, r.primitive_id()));
+      return;
     }
+    if (r.request_kind() == helix::PRIMITIVE_REQUEST_KIND_REMOVE_MANEUVER) {
+      apply_now(r, hb::remove_maneuver(library_, r.primitive_id()));
+      return;
+    }
+    const auto check = helix::library_server::check_request(r, library_);
     if (check.status != Status::kDone) {
       reply(r, to_reply_status(check.status), check.primitive_id, check.reason);
       return;

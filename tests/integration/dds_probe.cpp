@@ -11,8 +11,6 @@
 // Domain id, QoS file and security folder come from the DDS layer's usual sources
 // (HELIX_DOMAIN_ID, HELIX_QOS_FILE, HELIX_SECURITY_DIR); --identity NAME is the security identity,
 // --participant-profile P the participant profile (e.g. helix.participant.udp).
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <chrono>
 #include <cstring>
 #include <iostream>
@@ -23,6 +21,7 @@
 #include "helix_dds/cdr.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/environment.hpp"
+#include "helix_dds/raw_writer.hpp"
 #include "helix_dds/shutdown.hpp"
 #include "planningPubSubTypes.h"
 #include "sample_trajectory.hpp"
@@ -93,42 +92,6 @@ int read_plan(const std::string& vehicle_id, long timeout_ms) {
   return 3;
 }
 
-// A type that writes the bytes it is given as they are, under the type name and key of
-// `PubSubType` (so it matches the contract's readers): a peer that sends malformed samples.
-template <class PubSubType>
-class RawBytesType final : public eprosima::fastdds::dds::TopicDataType {
- public:
-  using Bytes = std::vector<std::uint8_t>;
-  explicit RawBytesType(const typename PubSubType::type& key_of) : key_of_(key_of) {
-    setName(real_.getName());
-    m_typeSize = real_.m_typeSize;
-    m_isGetKeyDefined = real_.m_isGetKeyDefined;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    const auto& bytes = *static_cast<const Bytes*>(data);
-    if (bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, bytes.data(), bytes.size());
-    payload->length = static_cast<std::uint32_t>(bytes.size());
-    payload->encapsulation = CDR_LE;
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override {
-    return false;
-  }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] { return static_cast<std::uint32_t>(static_cast<Bytes*>(data)->size()); };
-  }
-  void* createData() override { return new Bytes(); }
-  void deleteData(void* data) override { delete static_cast<Bytes*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool md5) override {
-    return real_.getKey(&key_of_, handle, md5);
-  }
-
- private:
-  PubSubType real_;
-  typename PubSubType::type key_of_;
-};
-
 int write_malformed(const std::string& vehicle_id, long hold_ms) {
   helix::PathRequest request;
   request.schema_version(helix::SCHEMA_VERSION);
@@ -145,26 +108,19 @@ int write_malformed(const std::string& vehicle_id, long hold_ms) {
     if (bytes[i] != with_false[i]) bytes[i] = 2;  // hover_at_start: neither false nor true
   }
   helix::dds::Participant participant(options("helix_dds_probe.malformed"));
-  eprosima::fastdds::dds::TypeSupport type(new RawBytesType<helix::PathRequestPubSubType>(request));
-  type->auto_fill_type_information(false);
-  auto& topic = participant.topic_for(std::string(helix::TOPIC_PATH_REQUEST), type);
-  const auto profile = helix::dds::writer_profile(
-      helix::dds::topic_info(helix::TOPIC_PATH_REQUEST).topic_class);
-  auto* writer = participant.publisher().create_datawriter(&topic, participant.writer_qos(profile));
-  if (writer == nullptr) throw helix::dds::DdsError("could not create the malformed writer");
-  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  const auto profile =
+      helix::dds::writer_profile(helix::dds::topic_info(helix::TOPIC_PATH_REQUEST).topic_class);
+  helix::dds::RawWriter<helix::PathRequestPubSubType> writer(
+      participant, std::string(helix::TOPIC_PATH_REQUEST), profile, request);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (writer->get_publication_matched_status(matched) ==
-             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
-         matched.current_count == 0 && std::chrono::steady_clock::now() < deadline) {
+  while (writer.matched() == 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (matched.current_count == 0) throw helix::dds::DdsError("no reader of helix/path_request");
-  if (!writer->write(&bytes)) throw helix::dds::DdsError("write of the malformed sample failed");
-  writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  if (writer.matched() == 0) throw helix::dds::DdsError("no reader of helix/path_request");
+  writer.write(bytes);
+  writer.wait_for_acknowledgments(std::chrono::seconds(10));
   std::cout << "written a malformed PathRequest of " << bytes.size() << " bytes" << std::endl;
   helix::dds::wait_for_shutdown(std::chrono::milliseconds(hold_ms));
-  participant.publisher().delete_datawriter(writer);
   return 0;
 }
 

@@ -80,6 +80,12 @@ TEST(Definition, ErrorsNameTheField) {
   EXPECT_NE(error_of(head + "trims: [{name: [a], speed: 10}]\n")
                 .find("def.yaml: trims[0].name: expected a text, got a list or a map"),
             std::string::npos);
+  // A key that is not a name, and a key given twice: the shared YAML rules (yaml_fields.hpp).
+  EXPECT_NE(error_of(head + "? [trims]: 1\n").find("def.yaml: ?: a key that is not a name"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}]\nvehicle: w.yaml\n")
+                .find("def.yaml: vehicle: duplicate key"),
+            std::string::npos);
   EXPECT_NE(error_of("library_id: [x]\nvehicle: v.yaml\ntrims: [{name: a, speed: 10}]\n")
                 .find("def.yaml: library_id: expected a text"),
             std::string::npos);
@@ -104,8 +110,9 @@ TEST(Definition, ErrorsNameTheField) {
   EXPECT_NE(
       error_of("vehicle: v.yaml\ntrims: [{name: a, speed: 10}]\n").find("library_id: missing"),
       std::string::npos);
-  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}\n").find("def.yaml: line"),
-            std::string::npos);
+  const std::string syntax = error_of(head + "trims: [{name: a, speed: 10}\n");
+  EXPECT_EQ(syntax.rfind("def.yaml: not valid YAML: ", 0), 0u) << syntax;
+  EXPECT_NE(syntax.find("line 4"), std::string::npos) << syntax;
 }
 
 TEST(Rules, PaperLibraryHasTheExpectedManeuvers) {

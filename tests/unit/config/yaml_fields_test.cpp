@@ -133,6 +133,19 @@ TEST(YamlFields, DuplicateKeysAreRefusedAnywhere) {
   EXPECT_EQ(error_of([&] { f.parse("a: {x: 1}\nb: {x: 1}", "bad"); }), "no error");
 }
 
+// Found by fuzzing the vehicle file and the simulator configuration: a key that is a map, a list
+// or nothing threw yaml-cpp's "bad conversion" (no file, no field) out of every loader, and the
+// fuzzers' processes terminated. Now it is the file's error, at the key's place.
+TEST(YamlFields, KeysThatAreNotNamesAreRefused) {
+  const Fields f("v.yaml");
+  EXPECT_EQ(error_of([&] { f.parse("main_rotor:\n  ? {a: 1}\n  : 2", "bad"); }),
+            "v.yaml: main_rotor.?: a key that is not a name (a list, a map or nothing)");
+  EXPECT_EQ(error_of([&] { f.parse("? [1, 2]\n: x", "bad"); }),
+            "v.yaml: ?: a key that is not a name (a list, a map or nothing)");
+  EXPECT_EQ(error_of([&] { f.parse("trims:\n  - {: 1}", "bad"); }),
+            "v.yaml: trims[0].?: a key that is not a name (a list, a map or nothing)");
+}
+
 // A file that might never end is refused before it is read: a device such as /dev/zero (read
 // until the kernel killed the process, 24 GB, issue 14 defect 2), a FIFO, a folder; and a
 // regular file above the documented 16 MiB.

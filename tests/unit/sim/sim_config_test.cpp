@@ -55,6 +55,9 @@ TEST(SimConfig, ReadsFaults) {
             std::string::npos);
   EXPECT_NE(error_of("faults: {imu_stuck: {start: 1}}").find("faults.imu_stuck: unknown key"),
             std::string::npos);
+  // Found by fuzzing: a key that is a map threw yaml-cpp's "bad conversion" out of the loader.
+  EXPECT_NE(error_of("turbulence:\n?  enabled: false\n").find("?: a key that is not a name"),
+            std::string::npos);
 }
 
 TEST(SimConfig, ReadsValues) {

@@ -115,6 +115,16 @@ TEST(SmootherRejects, CapacitiesExceeded) {
   EXPECT_TRUE(few_samples.plan(m, no_samples).ok());
 }
 
+// Found by fuzzing PathRequest: a sample period of 5e-320 s (positive, so accepted) made the
+// sample count infinite and its cast to long undefined; now it is the capacity's answer.
+TEST(SmootherRejects, ATinySamplePeriodIsACapacityErrorNotAnOverflow) {
+  const Case two{{Vec3d(0, 0, 0), Vec3d(800, 0, 0)}, {20}};
+  Smoother s(kinematic_library(false));
+  PlanOptions tiny;
+  tiny.sample_period = 5.1857130187497237e-320;
+  expect_rejected(s, two, PlanError::kCapacity, "sample capacity exceeded", tiny);
+}
+
 // The mission's own checks come before those against the library: a 25 m/s segment (no such
 // trim) followed by a duplicate way-point, or by a reversal, is rejected for the duplicate or the
 // reversal, and check_mission finds them without a library.

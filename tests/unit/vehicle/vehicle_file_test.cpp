@@ -137,6 +137,8 @@ TEST(VehicleFile, BadFilesNameTheField) {
 TEST(VehicleFile, MissingFileAndSyntaxError) {
   EXPECT_THROW(load_vehicle_file("/nonexistent/vehicle.yaml"), VehicleFileError);
   EXPECT_THROW(parse_vehicle_yaml("mass: {value: [", "x.yaml"), VehicleFileError);
+  // Found by fuzzing: a key that is a map threw yaml-cpp's "bad conversion" (no file, no field).
+  EXPECT_THROW(parse_vehicle_yaml("? flap_spring: {value: 2511.24}\n", "x.yaml"), VehicleFileError);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // A sample as the CDR bytes the middleware carries (the fastddsgen PubSubType's serialize into a
-// SerializedPayload_t: 4-byte encapsulation header, then XCDR1), and back. Used to record
-// samples (services/record) and to decode recordings.
+// SerializedPayload_t: 4-byte encapsulation header, then XCDR1), and back, through the type every
+// reader of the DDS layer registers (CheckedType). Used to record samples (services/record), to
+// decode recordings, and by the fuzzers of the contract's types (tests/fuzz).
 #pragma once
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -10,6 +11,22 @@
 #include <vector>
 
 namespace helix::dds {
+
+// The fastddsgen type with a deserialize that never throws: fastcdr throws on bytes that are
+// not a sample (a boolean byte other than 0 or 1 raises BadParamException, which the generated
+// code does not catch), and Fast DDS 2.9 lets the exception out of take_next_sample, so one
+// malformed sample from any peer stopped the service that read it. Such a sample is dropped.
+template <class PubSubType>
+class CheckedType final : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return PubSubType::deserialize(payload, data);
+    } catch (...) {
+      return false;
+    }
+  }
+};
 
 // Fills `out` with the sample's CDR bytes; false if the type cannot serialize it.
 template <class PubSubType>
@@ -24,22 +41,19 @@ bool encode(const typename PubSubType::type& sample, std::vector<std::uint8_t>& 
   return true;
 }
 
-// Decodes CDR bytes into `sample`; false (never a throw) when they are not a sample of the type
-// (cut short, a bad encapsulation, an out-of-bounds string).
+// Decodes CDR bytes into `sample` as a reader does (CheckedType); false (never a throw) when
+// they are not a sample of the type (cut short, a bad encapsulation or boolean, an
+// out-of-bounds string).
 template <class PubSubType>
 bool decode(std::span<const std::uint8_t> bytes, typename PubSubType::type& sample) {
   if (bytes.size() < 4) {
     return false;
   }
-  PubSubType type;
+  CheckedType<PubSubType> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
   std::memcpy(payload.data, bytes.data(), bytes.size());
   payload.length = static_cast<std::uint32_t>(bytes.size());
-  try {
-    return type.deserialize(&payload, &sample);
-  } catch (...) {
-    return false;
-  }
+  return type.deserialize(&payload, &sample);
 }
 
 }  // namespace helix::dds

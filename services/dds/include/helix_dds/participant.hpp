@@ -11,26 +11,11 @@
 #include <memory>
 #include <string>
 
+#include "helix_dds/cdr.hpp"
 #include "helix_dds/qos_profiles.hpp"
 #include "helix_dds/security.hpp"
 
 namespace helix::dds {
-
-// The fastddsgen type with a deserialize that never throws: fastcdr throws on bytes that are
-// not a sample (a boolean byte other than 0 or 1 raises BadParamException, which the generated
-// code does not catch), and Fast DDS 2.9 lets the exception out of take_next_sample, so one
-// malformed sample from any peer stopped the service that read it. Such a sample is dropped.
-template <class PubSubType>
-class CheckedType final : public PubSubType {
- public:
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
-    try {
-      return PubSubType::deserialize(payload, data);
-    } catch (...) {
-      return false;
-    }
-  }
-};
 
 struct ParticipantOptions {
   int domain_id = 0;                                       // 0..232, see environment.hpp
