@@ -292,20 +292,27 @@ ControlStatus TrackingController::request_failsafe(std::uint32_t trim_id) {
 }
 
 ControlStatus TrackingController::request(const ModeRequest& r) {
+  ControlStatus s;
   switch (r.mode) {
     case ControlMode::kIdle:
-      return request_idle();
+      s = request_idle();
+      break;
     case ControlMode::kManual:
-      return request_manual(r.manual);
+      s = request_manual(r.manual);
+      break;
     case ControlMode::kTrimHold:
-      return request_trim_hold(r.trim_id);
+      s = request_trim_hold(r.trim_id);
+      break;
     case ControlMode::kTracking:
-      return request_tracking();
+      s = request_tracking();
+      break;
     case ControlMode::kFailsafe:
-      return request_failsafe(r.trim_id);
+      s = request_failsafe(r.trim_id);
+      break;
+    default:
+      fail(s, ControlError::kBadRequest, "unknown mode %d", static_cast<int>(r.mode));
   }
-  ControlStatus s;
-  fail(s, ControlError::kBadRequest, "unknown mode %d", static_cast<int>(r.mode));
+  out_.mode = mode_;  // the echo of a request says the mode it left, not the last period's
   return s;
 }
 

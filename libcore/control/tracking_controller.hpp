@@ -139,6 +139,7 @@ class TrackingController {
   // One control period at time `now` with the latest estimate. No allocation, no exception.
   const ControlOutput& update(const VehicleEstimate& estimate, double now);
 
+  // The last period's output; its mode is the one after the last request(), applied or not.
   const ControlOutput& output() const { return out_; }
   ControlMode mode() const { return mode_; }
   const ControllerConfig& config() const { return config_; }

@@ -197,7 +197,14 @@ TEST(TrackingController, FailsafeOnStaleInvalidOrNonFiniteEstimates) {
     VehicleEstimate fresh = e;
     fresh.t = 0.08;
     EXPECT_EQ(c.update(fresh, 0.08).mode, ControlMode::kFailsafe);
-    EXPECT_TRUE(c.request_trim_hold(t.id).ok());
+    ModeRequest hold;
+    hold.mode = ControlMode::kTrimHold;
+    hold.trim_id = t.id;
+    EXPECT_TRUE(c.request(hold).ok());
+    // The output echoed at once (the service publishes it with the request's id) says the mode
+    // the request left; it said FAILSAFE until the next period, and `helix control hold` took it
+    // for a refusal (found by the estimator-restart integration test).
+    EXPECT_EQ(c.output().mode, ControlMode::kTrimHold);
     EXPECT_EQ(c.update(fresh, 0.08).mode, ControlMode::kTrimHold);
   }
   {  // the estimator says the estimate is unusable
