@@ -85,6 +85,32 @@ TEST(TrackingController, DriftCompensatorBringsTheVehicleOntoAStraightPlan) {
   EXPECT_LT(std::abs(c.output().chi_error), 0.01);
 }
 
+// A restarted controller (issue 14: kill -9, restart, resume on request) is a new controller that
+// gets the durable plan and the current estimate mid-flight: tracking engages at the closest point
+// of the plan (60 s along it here), not at its start 1200 m behind, and holds the vehicle on it.
+TEST(TrackingController, ARestartedControllerResumesAtTheClosestPoint) {
+  const library::Trim& t = trim("level_20");
+  const StraightPlan plan = straight_plan(t, 120.0);
+  sim::Simulator sim(test::lynx(), test::quiet_sim());
+  vehicle::State<double> x0 = t.state(100.0);
+  x0.r_ned += t.v_ned() * 60.0 + Vec3d(0.0, 3.0, 0.0);  // 60 s along, 3 m right of the line
+  TrackingController c(test::lynx(), test::trims(), test::gains(), ControllerConfig{});
+  ASSERT_TRUE(c.set_plan(plan.samples, plan.primitives).ok());
+  c.update(truth_estimate(sim.reset(x0, t.controls).truth), 0.0);
+  ASSERT_TRUE(c.request_tracking().ok());
+  const ControlOutput& first = c.update(truth_estimate(sim.output().truth), 0.0);
+  EXPECT_NEAR(static_cast<double>(first.closest_index), 600.0, 1.0);
+  EXPECT_NEAR(first.r_ned_error.norm(), 3.0, 0.1);
+  for (int k = 0; k < 1500; ++k) {  // 30 s
+    const sim::StepOutput& out = sim.output();
+    const ControlOutput& u = c.update(truth_estimate(out.truth), out.time);
+    ASSERT_EQ(u.mode, ControlMode::kTracking) << u.status.reason.data();
+    sim.step(u.controls);
+  }
+  EXPECT_NEAR(static_cast<double>(c.output().closest_index), 900.0, 3.0);  // 90 s along
+  EXPECT_LT(c.output().r_ned_error.norm(), 1.5);
+}
+
 TEST(TrackingController, UpdateAllocatesNothing) {
   const library::Trim& t = trim("level_20");
   const StraightPlan plan = straight_plan(t, 60.0);
