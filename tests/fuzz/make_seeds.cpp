@@ -103,25 +103,27 @@ void append(Bytes& stream, std::uint8_t kind, const typename PubSubType::type& s
   stream.insert(stream.end(), bytes.begin(), bytes.end());
 }
 
+// The header every sensor sample carries: vehicle lynx-1 at sim step k (0.01 s each).
+template <class Sample>
+Sample at_step(int k, std::uint64_t sequence) {
+  Sample s;
+  s.schema_version(helix::SCHEMA_VERSION);
+  s.vehicle_id("lynx-1");
+  s.stamp(helix::convert::to_idl_time(0.01 * k));
+  s.sim_step(static_cast<std::uint64_t>(k));
+  s.sequence_number(sequence);
+  return s;
+}
+
 void sensor_samples(const fs::path& out) {
   Bytes stream;
   for (int k = 0; k < 200; ++k) {
-    const double t = 0.01 * k;
-    helix::ImuSample imu;
-    imu.schema_version(helix::SCHEMA_VERSION);
-    imu.vehicle_id("lynx-1");
-    imu.stamp(helix::convert::to_idl_time(t));
-    imu.sim_step(static_cast<std::uint64_t>(k));
-    imu.sequence_number(static_cast<std::uint64_t>(k));
+    auto imu = at_step<helix::ImuSample>(k, static_cast<std::uint64_t>(k));
     imu.specific_force_body().z(-9.80665);
     append<helix::ImuSamplePubSubType>(stream, 0, imu);
     if (k % 10 != 0) continue;
-    helix::GnssSample gnss;
-    gnss.schema_version(helix::SCHEMA_VERSION);
-    gnss.vehicle_id("lynx-1");
-    gnss.stamp(imu.stamp());
-    gnss.sim_step(imu.sim_step());
-    gnss.sequence_number(static_cast<std::uint64_t>(k / 10));
+    const auto sequence = static_cast<std::uint64_t>(k / 10);
+    auto gnss = at_step<helix::GnssSample>(k, sequence);
     gnss.fix_type(helix::GNSS_FIX_TYPE_3D);
     gnss.satellites(9);
     gnss.r_ned_sigma().x(1.0);
@@ -131,21 +133,11 @@ void sensor_samples(const fs::path& out) {
     gnss.v_ned_sigma().y(0.1);
     gnss.v_ned_sigma().z(0.2);
     append<helix::GnssSamplePubSubType>(stream, 1, gnss);
-    helix::HeadingSample heading;
-    heading.schema_version(helix::SCHEMA_VERSION);
-    heading.vehicle_id("lynx-1");
-    heading.stamp(imu.stamp());
-    heading.sim_step(imu.sim_step());
-    heading.sequence_number(gnss.sequence_number());
+    auto heading = at_step<helix::HeadingSample>(k, sequence);
     heading.heading_valid(true);
     heading.heading_sigma(0.02);
     append<helix::HeadingSamplePubSubType>(stream, 2, heading);
-    helix::AirDataSample air;
-    air.schema_version(helix::SCHEMA_VERSION);
-    air.vehicle_id("lynx-1");
-    air.stamp(imu.stamp());
-    air.sim_step(imu.sim_step());
-    air.sequence_number(gnss.sequence_number());
+    auto air = at_step<helix::AirDataSample>(k, sequence);
     air.baro_altitude(100.0);
     air.static_pressure(100129.0);
     air.temperature(287.5);
