@@ -126,13 +126,16 @@ LibraryDefinition parse_definition(const std::string& yaml_text, const std::stri
     }
     def.trims.push_back(spec);
   }
+  // A map where a list is wanted threw yaml-cpp's InvalidNode on rules[0] (found by fuzzing).
   if (const auto rules = root["maneuver_rules"]) {
+    if (!rules.IsSequence()) f.fail("maneuver_rules", "expected a list of rule names");
     for (std::size_t i = 0; i < rules.size(); ++i) {
       def.rules.push_back(parse_rule(f, f.text(rules[i], Fields::at("maneuver_rules", i)),
                                      Fields::at("maneuver_rules", i)));
     }
   }
   if (const auto list = root["maneuvers"]) {
+    if (!list.IsSequence()) f.fail("maneuvers", "expected a list of {from, to}");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string where = Fields::at("maneuvers", i);
       check_keys(f, list[i], {"from", "to"}, where);

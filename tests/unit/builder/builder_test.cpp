@@ -80,6 +80,13 @@ TEST(Definition, ErrorsNameTheField) {
   EXPECT_NE(error_of(head + "trims: [{name: [a], speed: 10}]\n")
                 .find("def.yaml: trims[0].name: expected a text, got a list or a map"),
             std::string::npos);
+  // Found by fuzzing: a map where a list is wanted threw yaml-cpp's "invalid node".
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}]\nmaneuvers: {o: a}\n")
+                .find("def.yaml: maneuvers: expected a list of {from, to}"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "trims: [{name: a, speed: 10}]\nmaneuver_rules: {level: 1}\n")
+                .find("def.yaml: maneuver_rules: expected a list of rule names"),
+            std::string::npos);
   // A key that is not a name, and a key given twice: the shared YAML rules (yaml_fields.hpp).
   EXPECT_NE(error_of(head + "? [trims]: 1\n").find("def.yaml: ?: a key that is not a name"),
             std::string::npos);
