@@ -85,6 +85,7 @@ bool lists(std::string_view list, const std::string& identity) {
 class Security : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    hd::disable_intraprocess_delivery();  // the tests hold several participants each
     root_ = fs::temp_directory_path() / ("helix-security-test-" + std::to_string(getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);

@@ -1,5 +1,8 @@
 #include "helix_dds/environment.hpp"
 
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -54,6 +57,12 @@ std::string resolve_qos_file(const std::string& cli) {
     throw DdsError("QoS profile file '" + path + "' (from " + origin + ") does not exist");
   }
   return path;
+}
+
+void disable_intraprocess_delivery() {
+  eprosima::fastrtps::LibrarySettingsAttributes settings;
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
 }  // namespace helix::dds

@@ -21,4 +21,11 @@ int resolve_domain_id(std::optional<int> cli);
 // shipped in deploy/qos (installed or source tree).
 std::string resolve_qos_file(const std::string& cli);
 
+// Fast DDS 2.9 delivers samples between participants of one process directly (intraprocess), and
+// its liveliness protocol can then deadlock two of them: each WLP holds its own lock while it
+// delivers to the other's (seen 1 run in 3 of a test holding three participants, stacks in
+// WLP::send_liveliness_message and PDP::assert_remote_participant_liveliness). A process that holds
+// several participants calls this before creating them; the services hold one.
+void disable_intraprocess_delivery();
+
 }  // namespace helix::dds
