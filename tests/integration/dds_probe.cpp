@@ -15,7 +15,6 @@
 #include <cstring>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "helix_dds/cdr.hpp"
@@ -112,11 +111,9 @@ int write_malformed(const std::string& vehicle_id, long hold_ms) {
       helix::dds::writer_profile(helix::dds::topic_info(helix::TOPIC_PATH_REQUEST).topic_class);
   helix::dds::RawWriter<helix::PathRequestPubSubType> writer(
       participant, std::string(helix::TOPIC_PATH_REQUEST), profile, request);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (writer.matched() == 0 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!writer.wait_for_matched(1, std::chrono::seconds(20))) {
+    throw helix::dds::DdsError("no reader of helix/path_request");
   }
-  if (writer.matched() == 0) throw helix::dds::DdsError("no reader of helix/path_request");
   writer.write(bytes);
   writer.wait_for_acknowledgments(std::chrono::seconds(10));
   std::cout << "written a malformed PathRequest of " << bytes.size() << " bytes" << std::endl;

@@ -32,6 +32,20 @@ bool wait_until(Matched matched, int count, std::chrono::milliseconds timeout) {
   }
   return true;
 }
+// Readers currently matched by `writer`.
+inline int matched_readers(eprosima::fastdds::dds::DataWriter& writer) {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer.get_publication_matched_status(status);
+  return status.current_count;
+}
+// True when every matched reliable reader acknowledged what `writer` wrote, within `timeout`.
+inline bool acknowledged(eprosima::fastdds::dds::DataWriter& writer,
+                         std::chrono::milliseconds timeout) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+  return writer.wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+             static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000))) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
 // Why an entity may be refused under DDS-Security: the identity's permissions.
 inline std::string permission_hint(const Participant& participant, const std::string& action) {
   if (participant.security_identity().empty()) return "";
@@ -72,20 +86,13 @@ class Writer {
     }
   }
 
-  int matched() const {
-    eprosima::fastdds::dds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return status.current_count;
-  }
+  int matched() const { return detail::matched_readers(*writer_); }
   bool wait_for_matched(int count, std::chrono::milliseconds timeout) const {
     return detail::wait_until([this] { return matched(); }, count, timeout);
   }
   // True when every matched reliable reader acknowledged what was written.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-               static_cast<int32_t>(ns / 1000000000), static_cast<uint32_t>(ns % 1000000000))) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+    return detail::acknowledged(*writer_, timeout);
   }
 
  private:

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "helix_dds/endpoints.hpp"
 #include "helix_dds/errors.hpp"
 #include "helix_dds/participant.hpp"
 
@@ -77,15 +78,12 @@ class RawWriter {
       throw DdsError("raw write on '" + writer_->get_topic()->get_name() + "' failed");
     }
   }
-  int matched() const {
-    eprosima::fastdds::dds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return status.current_count;
+  int matched() const { return detail::matched_readers(*writer_); }
+  bool wait_for_matched(int count, std::chrono::milliseconds timeout) const {
+    return detail::wait_until([this] { return matched(); }, count, timeout);
   }
-  bool wait_for_acknowledgments(std::chrono::seconds timeout) {
-    return writer_->wait_for_acknowledgments(
-               eprosima::fastrtps::Duration_t(static_cast<int32_t>(timeout.count()), 0)) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return detail::acknowledged(*writer_, timeout);
   }
 
  private:
