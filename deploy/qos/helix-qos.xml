@@ -41,7 +41,31 @@
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
+    <!-- The default: UDPv4 only, no shared memory. Debian 12's Fast DDS 2.9.1 shared-memory
+         transport does not survive a kill -9 well: a participant restarted on the same host
+         (it takes the dead one's port) got the motion library 1.2-4.3 s after it started
+         instead of 0.13-1.0 s, and in about one restart in six not within 30 s (over UDP: 0
+         in 45; README "Reliability"; eProsima/Fast-DDS#4728, #5053). A helicopter's services
+         must come back after a crash, so the default gives up shared memory's lower latency
+         (measured in the README); helix.participant.shm keeps it for those who want it. -->
     <participant profile_name="helix.participant">
+      <rtps>
+        <name>helix</name>
+        <userTransports>
+          <transport_id>helix.udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+    <!-- Fast DDS's builtin transports, UDPv4 and shared memory (used between participants of one
+         host): lower latency, but a restart after kill -9 may not be served (above). -->
+    <participant profile_name="helix.participant.shm">
       <rtps>
         <name>helix</name>
         <builtin>
@@ -77,22 +101,6 @@
           <initialPeersList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </initialPeersList>
-          <discovery_config>
-            <leaseDuration><sec>5</sec></leaseDuration>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
-          </discovery_config>
-        </builtin>
-      </rtps>
-    </participant>
-    <!-- UDPv4 only (no shared memory): between hosts, and where the traffic must be on the wire. -->
-    <participant profile_name="helix.participant.udp">
-      <rtps>
-        <name>helix</name>
-        <userTransports>
-          <transport_id>helix.udp</transport_id>
-        </userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>
-        <builtin>
           <discovery_config>
             <leaseDuration><sec>5</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>

@@ -170,10 +170,10 @@ class SimService {
     helix::ActuatorCommand c;
     auto resend = Clock::now() + std::chrono::milliseconds(500);
     while (Clock::now() < deadline) {
-      // SimClock 0 again every 0.5 s until it is answered: a reader matched after it was written
-      // (the controller's, discovered later than the estimator's under load) would never hear
-      // it, and the loop would stall. Later steps follow an answer, so their readers are there.
-      if (k == 0 && Clock::now() >= resend) {
+      // SimClock k again every 0.5 s until it is answered: a reader matched after it was written
+      // would never hear it, and the loop would stall: the controller's at step 0 (discovered
+      // later than the estimator's under load), a restarted controller's at any step.
+      if (Clock::now() >= resend) {
         clock_writer_.write(last_clock_);
         resend += std::chrono::milliseconds(500);
       }

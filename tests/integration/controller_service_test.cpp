@@ -4,12 +4,17 @@
 // of the plan (measured by a probe against the plan's samples, not by the controller); killing
 // the estimator puts the controller in FAILSAFE within 2 control periods of staleness plus one
 // period, counted in sim steps; refused requests exit non-zero with the controller's reason.
+// Restarts (kill -9, then a new process): a restarted estimator re-initialises and the
+// controller stays in FAILSAFE until asked to track again; a restarted controller gets the
+// durable plan back and, on request, tracks it from the plan's closest point.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "executables.hpp"
 #include "process.hpp"
@@ -22,35 +27,89 @@ using namespace helix::test::executables;
 
 namespace {
 
-constexpr int kDomain = 170;
-
 double figure(const std::string& out, const std::string& before) {
   const auto at = out.find(before);
   if (at == std::string::npos) return -1.0;
   return std::stod(out.substr(at + before.size()));
 }
 
-TEST(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
-  const auto env = isolated_dds_env(kDomain);
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("helix-controller-test-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string library = (dir / "trims.helixlib").string();
-  const std::string gains = (dir / "trims.gains.yaml").string();
-  {
+// Output printed after `from` characters (what a process said since a point of the test).
+std::string since(const Process& p, std::size_t from) { return p.output().substr(from); }
+
+// The probe's last period of tracking: where it started (goal sample time, sim step), the truth's
+// distance to the plan at its start and at most, and the steps it took to come within 3 m.
+struct TrackingPeriod {
+  double goal_t = -1.0, start_step = -1.0, at_start = -1.0, max = -1.0, settle_steps = -1.0;
+};
+TrackingPeriod last_period(const std::string& out) {
+  TrackingPeriod p;
+  const auto from = out.rfind("tracking from goal sample ");
+  const auto steps = out.rfind("tracking steps ");
+  if (from == std::string::npos || steps == std::string::npos) return p;
+  p.goal_t = figure(out.substr(from), "(goal t ");
+  p.start_step = figure(out.substr(from), ") at step ");
+  p.at_start = figure(out.substr(steps), "distance to the plan ");
+  p.max = figure(out.substr(steps), "at the start, max ");
+  p.settle_steps = figure(out.substr(steps), " m from ");
+  return p;
+}
+
+// Waits until `p` prints `text` after its first `from` characters.
+bool wait_for_output_since(const Process& p, std::size_t from, const std::string& text,
+                           std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (since(p, from).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+// Tracking resumed after a fault: from the plan's closest point (the vehicle flew on at the
+// plan's 20 m/s, so the goal's time is the sim time, 50 Hz steps, within 5 s; not the plan's
+// start), the truth off the plan by what it drifted meanwhile (6-32 m measured: the held trim
+// has no position loop), within 3 m of it again for good before 100 s (5000 steps) of the
+// plan's remaining 250 s, and to its end (measured: 3.5-42 s, the drift compensator's pace).
+void expect_resumed_from_the_closest_point(const std::string& out) {
+  const TrackingPeriod p = last_period(out);
+  ASSERT_GE(p.goal_t, 0.0) << out;
+  EXPECT_GT(p.goal_t, 5.0) << out;
+  EXPECT_NEAR(p.goal_t, 0.02 * p.start_step, 5.0) << out;
+  EXPECT_GE(p.settle_steps, 0.0) << out;
+  EXPECT_LT(p.settle_steps, 5000.0) << out;
+}
+
+// A trims-only library and its gains, made in a folder of the test's own.
+class ControllerService : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("helix-controller-test-" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir_);
+    library_ = (dir_ / "trims.helixlib").string();
+    gains_ = (dir_ / "trims.gains.yaml").string();
+    const std::map<std::string, std::string> env;  // no DDS: files only
     Process build({kHelix, "library", "build", "--definition",
-                   kSource + "/tests/integration/data/trims-only.yaml", "--out", library},
+                   kSource + "/tests/integration/data/trims-only.yaml", "--out", library_},
                   env);
     ASSERT_EQ(build.wait(60s), 0) << build.output();
-    Process design({kHelix, "controller", "gains", "--library", library, "--out", gains}, env);
+    Process design({kHelix, "controller", "gains", "--library", library_, "--out", gains_}, env);
     ASSERT_EQ(design.wait(60s), 0) << design.output();
   }
-  Process server({kLibraryServer, "--library", library, "--vehicle",
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path dir_;
+  std::string library_, gains_;
+};
+
+TEST_F(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
+  const auto env = isolated_dds_env(170);
+  Process server({kLibraryServer, "--library", library_, "--vehicle",
                   kSource + "/libcore/vehicle/data/lynx.yaml"},
                  env);
   Process smoother({kSmoother}, env);
   // --engage tracking: the lock-step loop runs far faster than a person (or a CLI) reacts.
-  Process controller({kController, "--gains", gains, "--lock-step", "--engage", "tracking"}, env);
+  Process controller({kController, "--gains", gains_, "--lock-step", "--engage", "tracking"}, env);
   auto estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
   ASSERT_TRUE(controller.wait_for_output("using library", 30s)) << controller.output();
   ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
@@ -91,16 +150,146 @@ TEST(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
   EXPECT_GE(max_error, 0.0) << out;
   EXPECT_LT(max_error, 3.0) << out;
   EXPECT_GT(figure(out, "over "), 100) << "truth samples while tracking";
-  // Stale after 2 periods (0.04 s), failsafe within the next one: step L + 3 at most.
+  // Stale after 2 periods (0.04 s), failsafe within the next one: step L + 3 at most, L the last
+  // estimate the controller held (by the command's stamps); the probe's last estimate may be one
+  // older (an estimate sent to the controller just before the kill, not yet to the probe).
   const auto at = out.find("failsafe at step ");
   ASSERT_NE(at, std::string::npos) << out;
   const double after = figure(out.substr(at), ", ");
-  EXPECT_GE(after, 1.0) << out;
-  EXPECT_LE(after, 3.0) << out;
+  const double held = figure(out.substr(at), "), ");
+  EXPECT_GE(held, 1.0) << out;
+  EXPECT_LE(held, 3.0) << out;
+  EXPECT_GE(after, held) << out;
+  EXPECT_LE(after, held + 1.0) << out;
   EXPECT_TRUE(controller.wait_for_output("FAILSAFE", 5s)) << controller.output();
   controller.terminate();
   EXPECT_EQ(controller.wait(10s), 0) << controller.output();
-  std::filesystem::remove_all(dir);
+}
+
+// The estimator killed mid-flight: the controller goes FAILSAFE (holds the level trim); a new
+// estimator re-initialises from the live sensor stream (health OK) while the controller stays in
+// FAILSAFE, unattended; `helix control track` re-engages tracking from the plan's closest point
+// and the plan is flown to its end, the truth back within 3 m of it.
+TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnlyOnRequest) {
+  const auto env = isolated_dds_env(171);
+  Process server({kLibraryServer, "--library", library_, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml"},
+                 env);
+  Process smoother({kSmoother}, env);
+  Process controller({kController, "--gains", gains_, "--lock-step", "--engage", "tracking"}, env);
+  auto estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
+  ASSERT_TRUE(controller.wait_for_output("using library", 30s)) << controller.output();
+  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
+  // 6 km north at 20 m/s (300 s of flight): long enough to still be under way after the restart.
+  Process client({kPathClient, "--request-id", "7", "--waypoints", "0,0,-50;6000,0,-50", "--speeds",
+                  "20", "--initial-speed", "20", "--final-speed", "20"},
+                 env);
+  ASSERT_EQ(client.wait(30s), 0) << client.output();
+  ASSERT_TRUE(controller.wait_for_output("plan 7:", 10s)) << controller.output();
+  Process probe({kControllerProbe, "lynx-1", "170"}, env);
+  ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
+  Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
+               "--lockstep-timeout", "30", "--duration", "900", "--run-id", "estimator-restart"},
+              env);
+  ASSERT_TRUE(controller.wait_for_output("engaged tracking", 60s))
+      << controller.output() << "\n--- sim\n"
+      << sim.output();
+
+  const std::size_t before_kill = controller.output().size();
+  estimator.reset();  // SIGKILL
+  ASSERT_TRUE(wait_for_output_since(controller, before_kill, "FAILSAFE", 10s))
+      << controller.output();
+  const std::size_t failsafe_at = controller.output().size();
+  estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
+  ASSERT_TRUE(estimator->wait_for_output("health 1: ", 30s)) << estimator->output() << "\n--- sim\n"
+                                                             << sim.output() << "\n--- controller\n"
+                                                             << controller.output();
+  // Unattended, the controller stays in FAILSAFE with a usable estimate (its health does not
+  // leave ERROR; --engage acts only once, from IDLE).
+  std::this_thread::sleep_for(1s);
+  EXPECT_EQ(since(controller, failsafe_at).find("health 1"), std::string::npos)
+      << since(controller, failsafe_at);
+  EXPECT_EQ(since(controller, failsafe_at).find("engaged"), std::string::npos)
+      << since(controller, failsafe_at);
+
+  Process track({kHelix, "control", "track", "--vehicle-id", "lynx-1", "--timeout", "20",
+                 "--until-complete", "120"},
+                env);
+  EXPECT_EQ(track.wait(150s), 0) << track.output() << "\n--- controller\n"
+                                 << controller.output() << "\n--- estimator\n"
+                                 << estimator->output();
+  EXPECT_NE(track.output().find("mode TRACKING"), std::string::npos) << track.output();
+  EXPECT_NE(track.output().find("plan complete"), std::string::npos) << track.output();
+  ASSERT_TRUE(probe.wait_for_output("trajectory complete", 30s)) << probe.output();
+  estimator.reset();  // the probe ends on the failsafe that follows
+  EXPECT_EQ(probe.wait(30s), 0) << probe.output();
+  const std::string out = probe.output();
+  std::printf("%s", out.c_str());
+  expect_resumed_from_the_closest_point(out);
+  controller.terminate();
+  EXPECT_EQ(controller.wait(10s), 0) << controller.output();
+}
+
+// The controller killed mid-flight, lock-step: the sim waits for the answer to its step (its
+// SimClock repeated every 0.5 s) up to --lockstep-timeout; a new controller (--engage trim_hold)
+// gets the library and the durable plan, answers the step and holds the level trim, and only
+// `helix control track` makes it track, from the plan's closest point, not its start: the plan
+// is flown to its end with the truth back within 3 m of it.
+TEST_F(ControllerService,
+       ARestartedControllerGetsThePlanBackAndTracksOnRequestFromTheClosestPoint) {
+  const auto env = isolated_dds_env(172);
+  Process server({kLibraryServer, "--library", library_, "--vehicle",
+                  kSource + "/libcore/vehicle/data/lynx.yaml"},
+                 env);
+  Process smoother({kSmoother}, env);
+  Process estimator({kEstimator}, env);
+  auto controller =
+      std::make_unique<Process>(std::vector<std::string>{kController, "--gains", gains_,
+                                                         "--lock-step", "--engage", "tracking"},
+                                env);
+  ASSERT_TRUE(controller->wait_for_output("using library", 30s)) << controller->output();
+  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
+  Process client({kPathClient, "--request-id", "9", "--waypoints", "0,0,-50;6000,0,-50", "--speeds",
+                  "20", "--initial-speed", "20", "--final-speed", "20"},
+                 env);
+  ASSERT_EQ(client.wait(30s), 0) << client.output();
+  ASSERT_TRUE(controller->wait_for_output("plan 9:", 10s)) << controller->output();
+  Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
+               "--lockstep-timeout", "30", "--duration", "900", "--run-id", "controller-restart"},
+              env);
+  ASSERT_TRUE(controller->wait_for_output("engaged tracking", 60s))
+      << controller->output() << "\n--- sim\n"
+      << sim.output();
+  controller.reset();  // SIGKILL, mid-flight
+
+  controller =
+      std::make_unique<Process>(std::vector<std::string>{kController, "--gains", gains_,
+                                                         "--lock-step", "--engage", "trim_hold"},
+                                env);
+  ASSERT_TRUE(controller->wait_for_output("plan 9:", 30s)) << controller->output();
+  Process probe({kControllerProbe, "lynx-1", "170"}, env);
+  ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
+  // The loop runs again, the vehicle held on its trim and not tracked until asked.
+  ASSERT_TRUE(controller->wait_for_output("engaged trim_hold", 30s)) << controller->output();
+  std::this_thread::sleep_for(1s);
+  EXPECT_EQ(controller->output().find("engaged tracking"), std::string::npos)
+      << controller->output();
+  EXPECT_EQ(sim.output().find("no ActuatorCommand"), std::string::npos) << sim.output();
+
+  Process track({kHelix, "control", "track", "--vehicle-id", "lynx-1", "--timeout", "20",
+                 "--until-complete", "120"},
+                env);
+  EXPECT_EQ(track.wait(150s), 0) << track.output() << "\n--- controller\n"
+                                 << controller->output() << "\n--- sim\n"
+                                 << sim.output();
+  EXPECT_NE(track.output().find("mode TRACKING"), std::string::npos) << track.output();
+  EXPECT_NE(track.output().find("plan complete"), std::string::npos) << track.output();
+  ASSERT_TRUE(probe.wait_for_output("trajectory complete", 30s)) << probe.output();
+  const std::string out = probe.output();
+  std::printf("%s", out.c_str());
+  expect_resumed_from_the_closest_point(out);
+  controller->terminate();
+  EXPECT_EQ(controller->wait(10s), 0) << controller->output();
 }
 
 }  // namespace

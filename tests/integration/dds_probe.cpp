@@ -10,7 +10,7 @@
 //     a reader matched and acknowledged it, keep the writer T ms.
 // Domain id, QoS file and security folder come from the DDS layer's usual sources
 // (HELIX_DOMAIN_ID, HELIX_QOS_FILE, HELIX_SECURITY_DIR); --identity NAME is the security identity,
-// --participant-profile P the participant profile (e.g. helix.participant.udp).
+// --participant-profile P the participant profile (e.g. helix.participant.shm).
 #include <chrono>
 #include <cstring>
 #include <iostream>

@@ -1,4 +1,4 @@
-// helix record over real DDS (domains 186-188): a lock-step run of helix-sim driven by sim_driver
+// helix record over real DDS (domains 175-177): a lock-step run of helix-sim driven by sim_driver
 // is recorded whole (one sample per step and topic, counted by `helix record info`), and the
 // exported truth equals, bit for bit, the truth the driver received; SIGINT stops the recorder
 // cleanly with only the topics asked for; the recorder says when it has matched a topic's writers
@@ -28,7 +28,7 @@ using namespace helix::test::executables;
 
 namespace {
 
-constexpr int kDomain = 186;
+constexpr int kDomain = 175;
 
 struct Csv {
   std::vector<std::string> columns;

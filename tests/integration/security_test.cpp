@@ -488,7 +488,8 @@ struct Wire {
 };
 
 // The sample trajectory written (helix-smoother's identity) and read back (helix-controller's)
-// by two helix_dds_probe processes over UDP only, captured on the loopback.
+// by two helix_dds_probe processes over UDP (the default profile has no shared memory), captured
+// on the loopback.
 Wire plan_on_the_wire(int domain, const std::string& security_dir) {
   auto env = isolated_dds_env(domain);
   if (!security_dir.empty()) env["HELIX_SECURITY_DIR"] = security_dir;
@@ -496,14 +497,12 @@ Wire plan_on_the_wire(int domain, const std::string& security_dir) {
   LoopbackCapture capture(domain);
   EXPECT_TRUE(capture.ok());
   {
-    Process writer(
-        {kDdsProbe, "write-trajectory", "--points", std::to_string(kPoints), "--hold-ms", "20000",
-         "--identity", "helix-smoother", "--participant-profile", "helix.participant.udp"},
-        env);
-    Process reader(
-        {kDdsProbe, "read-trajectory", "--points", std::to_string(kPoints), "--timeout-ms", "20000",
-         "--identity", "helix-controller", "--participant-profile", "helix.participant.udp"},
-        env);
+    Process writer({kDdsProbe, "write-trajectory", "--points", std::to_string(kPoints), "--hold-ms",
+                    "20000", "--identity", "helix-smoother"},
+                   env);
+    Process reader({kDdsProbe, "read-trajectory", "--points", std::to_string(kPoints),
+                    "--timeout-ms", "20000", "--identity", "helix-controller"},
+                   env);
     EXPECT_EQ(reader.wait(30s), 0) << reader.output() << writer.output();
     writer.terminate();
     EXPECT_EQ(writer.wait(10s), 0) << writer.output();

@@ -241,10 +241,10 @@ TEST_F(SimService, LockStepIgnoresOtherVehiclesAndSchemaVersions) {
        {std::vector<std::string>{"--command-vehicle-id", "lynx-2"},
         std::vector<std::string>{"--schema-version", "999"}}) {
     Process sim({kSim, "--mode", "lockstep", "--lockstep-timeout", "1", "--config", ideal_},
-                isolated_dds_env(135));
+                isolated_dds_env(140));
     std::vector<std::string> dargv{kSimDriver, "drive", "--steps", "10", "--timeout", "3"};
     dargv.insert(dargv.end(), args.begin(), args.end());
-    Process driver(dargv, isolated_dds_env(135));
+    Process driver(dargv, isolated_dds_env(140));
     EXPECT_EQ(sim.wait(30s), 1) << sim.output();
     EXPECT_NE(sim.output().find("no ActuatorCommand for 'lynx-1' with sim_step = 0"),
               std::string::npos)

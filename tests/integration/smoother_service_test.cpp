@@ -5,6 +5,8 @@
 // a vehicle's durable plan is only ever an accepted one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <csignal>
 #include <filesystem>
 #include <optional>
@@ -276,9 +278,9 @@ TEST(SmootherService, AStoredPlanOutlivesAKill9) {
 }
 
 // kill -9 of helix-library-server: the smoother keeps its library and plans on; the server
-// restarted from its file republishes the same revision, not a new one (domain 188).
+// restarted from its file republishes the same revision, not a new one (domain 173).
 TEST(SmootherService, KeepsItsLibraryWhenTheServerDiesAndGetsTheSameRevisionBack) {
-  constexpr int kDomain = 188;
+  constexpr int kDomain = 173;
   KinematicSmoother rig(kDomain);
   ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
   ASSERT_NE(rig.smoother->output().find("using library 'kinematic' revision 1"), std::string::npos)
@@ -302,6 +304,33 @@ TEST(SmootherService, KeepsItsLibraryWhenTheServerDiesAndGetsTheSameRevisionBack
                 isolated_dds_env(kDomain));
   EXPECT_EQ(again.wait(30s), 0) << again.output();
   EXPECT_NE(again.output().find("status ACCEPTED"), std::string::npos) << again.output();
+}
+
+// Defect 4: a smoother restarted after kill -9 once waited 98 s for the library. Fast DDS 2.9.1's
+// shared-memory transport: a restarted participant takes the dead one's port and was served
+// late (1.2-4.3 s) or, about one restart in six, not within 30 s. The default profile is UDP
+// only; 12 restarts 0.5 s apart against one live server: each gets the library, the median
+// within 1.5 s (over shared memory it was above 1.2 s every time), none later than 10 s.
+TEST(SmootherService, ASmootherRestartedAfterKill9GetsTheLibraryEveryTime) {
+  constexpr int kDomain = 174;
+  KinematicSmoother rig(kDomain);
+  ASSERT_TRUE(rig.ready) << rig.smoother->output() << rig.server->output();
+  std::vector<double> waits;
+  for (int i = 0; i < 12; ++i) {
+    rig.smoother->signal(SIGKILL);
+    rig.smoother->wait(10s);
+    std::this_thread::sleep_for(500ms);
+    const auto start = std::chrono::steady_clock::now();
+    rig.smoother.emplace(std::vector<std::string>{kSmoother}, isolated_dds_env(kDomain));
+    const bool got = rig.smoother->wait_for_output("using library", 10s);
+    waits.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    ASSERT_TRUE(got) << "restart " << i << ":\n" << rig.smoother->output();
+  }
+  std::sort(waits.begin(), waits.end());
+  std::printf("library after a restart: min %.2f s, median %.2f s, max %.2f s (12 restarts)\n",
+              waits.front(), waits[waits.size() / 2], waits.back());
+  EXPECT_LT(waits[waits.size() / 2], 1.5);
 }
 
 TEST(SmootherService, RejectsRequestsBeforeAnyLibrary) {
