@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "helix_dds/cli_options.hpp"
+#include "helix_dds/environment.hpp"
 #include "helix_dds/participant.hpp"
 #include "process.hpp"
 
@@ -16,13 +17,16 @@ namespace helix::bench {
 
 // A benchmark of one service: its sample count (the first argument, else `default_count`) and
 // the environment of its isolated domain, applied to this process as well (process.hpp), so that
-// the benchmark's participants and the service it starts meet on that domain alone.
+// the benchmark's participants and the service it starts meet on that domain alone. A benchmark
+// holds several participants (one per role): Fast DDS 2.9's intraprocess delivery deadlocks their
+// liveliness protocol (helix_dds/environment.hpp), so it is turned off before the first.
 struct ServiceBench {
   ServiceBench(int argc, char** argv, std::size_t default_count, int domain_id)
       : count(argc > 1 ? std::stoul(argv[1]) : default_count),
         domain(domain_id),
         env(test::isolated_dds_env(domain_id)) {
     test::adopt_env(env);
+    dds::disable_intraprocess_delivery();
   }
   std::size_t count;
   int domain;
