@@ -5,7 +5,8 @@
 #   deploy/test.sh               the suite, the sanitizer pass, the fuzz pass (what CI runs)
 #   deploy/test.sh --suite       the suite only
 #   deploy/test.sh --sanitize    the sanitizer pass only: build-asan with the address and
-#                                undefined-behaviour sanitizers (-O1, line tables), its unit tests
+#                                undefined-behaviour sanitizers (-O1, line tables), its unit and
+#                                integration tests (not those of label slow)
 #   deploy/test.sh --fuzz [S]    the fuzz pass only: build-fuzz (clang, libFuzzer, ASan + UBSan),
 #                                each harness of tests/fuzz for S seconds (default 10)
 set -euo pipefail
@@ -29,18 +30,27 @@ suite() {
 }
 
 # Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
-# under the sanitizers (371 s of the pass's 12 min of test CPU time, measured).
+# under the sanitizers (371 s of the pass's 12 min of test CPU time, measured), and the tests of
+# label slow (the subset library's Ceres build, 3 min plain, and the flights on it).
 SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)'
 
+# The tests and what they start built with the sanitizers, then the unit and integration tests: the
+# services the integration tests start are the sanitized ones, so a defect in a service's own loop
+# aborts it (abort_on_error) and fails its test.
 sanitize() {
   local asan="$ROOT/build-asan"
   cmake -S "$ROOT" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DHELIX_SANITIZE=address,undefined \
     -DHELIX_CLANG_TIDY=OFF >/dev/null
-  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests || return
+  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests helix_integration_tests || return
+  local status=0
+  shm_clean
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" -L unit \
-    -E "$SANITIZE_EXCLUDE" || return
+    LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizer/lsan.supp" \
+    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" --timeout 600 \
+    -L 'unit|integration' -LE slow -E "$SANITIZE_EXCLUDE" || status=$?
+  shm_clean
+  return "$status"
 }
 
 # Every harness from its seeds and regressions, then S seconds of new inputs (ctest -L fuzz).

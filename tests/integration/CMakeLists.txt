@@ -37,6 +37,10 @@ configure_file(executables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.ge
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/executables.hpp
   INPUT ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex)
 
+# Every integration test executable and what they start (the sanitizer pass builds this target
+# and helix_unit_tests, not the benchmarks).
+add_custom_target(helix_integration_tests)
+
 # helix_integration_test(TARGET SOURCE TIMEOUT seconds [SLOW] [LIBRARIES ...]): a GoogleTest
 # executable whose tests start the project's executables; SLOW ones need the subset library.
 function(helix_integration_test target source)
@@ -46,6 +50,7 @@ function(helix_integration_test target source)
     helix_warnings)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
   add_dependencies(${target} ${HELIX_TEST_EXECUTABLES})
+  add_dependencies(helix_integration_tests ${target})
   if(ARG_SLOW)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${ARG_TIMEOUT}
       FIXTURES_REQUIRED subset_library LABELS "integration;slow")

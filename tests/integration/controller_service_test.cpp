@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "executables.hpp"
 #include "process.hpp"
@@ -98,29 +99,44 @@ class ControllerService : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
+  // helix-library-server serving the trims and helix-smoother planning on them, on `env`'s domain.
+  void start_planning(const std::map<std::string, std::string>& env) {
+    server_ = std::make_unique<Process>(
+        std::vector<std::string>{kLibraryServer, "--library", library_, "--vehicle",
+                                 kSource + "/libcore/vehicle/data/lynx.yaml"},
+        env);
+    smoother_ = std::make_unique<Process>(std::vector<std::string>{kSmoother}, env);
+  }
+
+  // Once `controller` and the smoother hold the library: plan `request_id`, `north_m` north at
+  // 20 m/s, 50 m up (one level_20 trim: the library has no maneuvers), held by `controller`.
+  void plan_north(const std::map<std::string, std::string>& env, Process& controller,
+                  int request_id, int north_m) {
+    ASSERT_TRUE(controller.wait_for_output("using library", 30s)) << controller.output();
+    ASSERT_TRUE(smoother_->wait_for_output("using library", 30s)) << smoother_->output();
+    const std::string id = std::to_string(request_id);
+    Process client({kPathClient, "--request-id", id, "--waypoints",
+                    "0,0,-50;" + std::to_string(north_m) + ",0,-50", "--speeds", "20",
+                    "--initial-speed", "20", "--final-speed", "20"},
+                   env);
+    ASSERT_EQ(client.wait(30s), 0) << client.output();
+    ASSERT_NE(client.output().find("status ACCEPTED"), std::string::npos) << client.output();
+    ASSERT_TRUE(controller.wait_for_output("plan " + id + ":", 10s)) << controller.output();
+  }
+
   std::filesystem::path dir_;
   std::string library_, gains_;
+  std::unique_ptr<Process> server_, smoother_;
 };
 
 TEST_F(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
   const auto env = isolated_dds_env(170);
-  Process server({kLibraryServer, "--library", library_, "--vehicle",
-                  kSource + "/libcore/vehicle/data/lynx.yaml"},
-                 env);
-  Process smoother({kSmoother}, env);
+  start_planning(env);
   // --engage tracking: the lock-step loop runs far faster than a person (or a CLI) reacts.
   Process controller({kController, "--gains", gains_, "--lock-step", "--engage", "tracking"}, env);
   auto estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
-  ASSERT_TRUE(controller.wait_for_output("using library", 30s)) << controller.output();
-  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
-
-  // 300 m north at 20 m/s, 50 m up: one level_20 trim (the library has no maneuvers).
-  Process client({kPathClient, "--request-id", "5", "--waypoints", "0,0,-50;300,0,-50", "--speeds",
-                  "20", "--initial-speed", "20", "--final-speed", "20"},
-                 env);
-  ASSERT_EQ(client.wait(30s), 0) << client.output();
-  ASSERT_NE(client.output().find("status ACCEPTED"), std::string::npos) << client.output();
-  ASSERT_TRUE(controller.wait_for_output("plan 5:", 10s)) << controller.output();
+  plan_north(env, controller, 5, 300);
+  if (HasFatalFailure()) return;
 
   Process probe({kControllerProbe, "lynx-1", "90"}, env);
   ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
@@ -172,20 +188,12 @@ TEST_F(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
 // and the plan is flown to its end, the truth back within 3 m of it.
 TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnlyOnRequest) {
   const auto env = isolated_dds_env(171);
-  Process server({kLibraryServer, "--library", library_, "--vehicle",
-                  kSource + "/libcore/vehicle/data/lynx.yaml"},
-                 env);
-  Process smoother({kSmoother}, env);
+  start_planning(env);
   Process controller({kController, "--gains", gains_, "--lock-step", "--engage", "tracking"}, env);
   auto estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
-  ASSERT_TRUE(controller.wait_for_output("using library", 30s)) << controller.output();
-  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
-  // 6 km north at 20 m/s (300 s of flight): long enough to still be under way after the restart.
-  Process client({kPathClient, "--request-id", "7", "--waypoints", "0,0,-50;6000,0,-50", "--speeds",
-                  "20", "--initial-speed", "20", "--final-speed", "20"},
-                 env);
-  ASSERT_EQ(client.wait(30s), 0) << client.output();
-  ASSERT_TRUE(controller.wait_for_output("plan 7:", 10s)) << controller.output();
+  // 6 km (300 s of flight): long enough to still be under way after the restart.
+  plan_north(env, controller, 7, 6000);
+  if (HasFatalFailure()) return;
   Process probe({kControllerProbe, "lynx-1", "170"}, env);
   ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
   Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
@@ -200,10 +208,14 @@ TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnly
   ASSERT_TRUE(wait_for_output_since(controller, before_kill, "FAILSAFE", 10s))
       << controller.output();
   const std::size_t failsafe_at = controller.output().size();
+  const auto restarted = std::chrono::steady_clock::now();
   estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
-  ASSERT_TRUE(estimator->wait_for_output("health 1: ", 30s)) << estimator->output() << "\n--- sim\n"
-                                                             << sim.output() << "\n--- controller\n"
-                                                             << controller.output();
+  const bool initialised = estimator->wait_for_output("health 1: ", 30s);
+  std::printf("restarted estimator: health OK after %.2f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count());
+  ASSERT_TRUE(initialised) << estimator->output() << "\n--- sim\n"
+                           << sim.output() << "\n--- controller\n"
+                           << controller.output();
   // Unattended, the controller stays in FAILSAFE with a usable estimate (its health does not
   // leave ERROR; --engage acts only once, from IDLE).
   std::this_thread::sleep_for(1s);
@@ -238,22 +250,14 @@ TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnly
 TEST_F(ControllerService,
        ARestartedControllerGetsThePlanBackAndTracksOnRequestFromTheClosestPoint) {
   const auto env = isolated_dds_env(172);
-  Process server({kLibraryServer, "--library", library_, "--vehicle",
-                  kSource + "/libcore/vehicle/data/lynx.yaml"},
-                 env);
-  Process smoother({kSmoother}, env);
+  start_planning(env);
   Process estimator({kEstimator}, env);
   auto controller =
       std::make_unique<Process>(std::vector<std::string>{kController, "--gains", gains_,
                                                          "--lock-step", "--engage", "tracking"},
                                 env);
-  ASSERT_TRUE(controller->wait_for_output("using library", 30s)) << controller->output();
-  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
-  Process client({kPathClient, "--request-id", "9", "--waypoints", "0,0,-50;6000,0,-50", "--speeds",
-                  "20", "--initial-speed", "20", "--final-speed", "20"},
-                 env);
-  ASSERT_EQ(client.wait(30s), 0) << client.output();
-  ASSERT_TRUE(controller->wait_for_output("plan 9:", 10s)) << controller->output();
+  plan_north(env, *controller, 9, 6000);
+  if (HasFatalFailure()) return;
   Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
                "--lockstep-timeout", "30", "--duration", "900", "--run-id", "controller-restart"},
               env);
