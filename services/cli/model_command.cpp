@@ -261,9 +261,9 @@ void add_model_command(CLI::App& app) {
 
   auto* sweep = model->add_subcommand("sweep", "trims over a range of speeds (continuation)");
   add_condition_options(sweep, *opts, false);
-  sweep->add_option("--from", opts->from, "first speed [m/s]");
-  sweep->add_option("--to", opts->to, "last speed [m/s]");
-  sweep->add_option("--step", opts->step, "speed step [m/s]");
+  sweep->add_option("--from", opts->from, "first speed [m/s]")->capture_default_str();
+  sweep->add_option("--to", opts->to, "last speed [m/s]")->capture_default_str();
+  sweep->add_option("--step", opts->step, "speed step [m/s]")->capture_default_str();
   sweep->callback([opts] { run_sweep(*opts); });
 }
 

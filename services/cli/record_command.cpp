@@ -17,6 +17,7 @@ namespace {
 struct RecordOptions {
   dds::DdsCliOptions dds;
   std::string out;
+  bool force = false;  // --force: an existing --out is replaced
   std::vector<std::string> topics;
   double duration = 0.0;
   std::string vehicle_id;
@@ -34,6 +35,7 @@ void run_record(const RecordOptions& o) {
   record::RecorderOptions ro;
   ro.participant = dds::participant_options(o.dds, "helix-cli/record");
   ro.out = o.out;
+  ro.replace = o.force;
   ro.topics = o.topics;
   ro.duration = o.duration;
   ro.vehicle_id = o.vehicle_id;
@@ -103,7 +105,9 @@ void add_record_command(CLI::App& app) {
   auto* rec = app.add_subcommand(
       "record", "Record every topic of a run (docs/recording.md); info | export read a recording");
   dds::add_dds_options(*rec, o->dds);
-  rec->add_option("--out", o->out, "Recording file to write (replaced)");
+  rec->add_option("--out", o->out,
+                  "Recording file to write (required; never replaced unless --force)");
+  rec->add_flag("--force", o->force, "Replace the --out file if it exists");
   rec->add_option("--topics", o->topics, "Topics to record, comma-separated (default: all)")
       ->delimiter(',');
   rec->add_option("--duration", o->duration, "Seconds to record (default: until SIGINT/SIGTERM)");

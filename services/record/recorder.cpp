@@ -59,7 +59,7 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
     result.topics.emplace_back(t.name);
   }
   result.counts.assign(topics.size(), 0);
-  RecordingWriter writer(options.out, header);
+  RecordingWriter writer(options.out, header, options.replace);
   if (!writer.ok()) {
     result.reason = writer.reason;
     return result;

@@ -16,7 +16,8 @@ namespace helix::record {
 
 struct RecorderOptions {
   dds::ParticipantOptions participant;
-  std::string out;                  // recording file (replaced)
+  std::string out;                  // recording file (new, unless replace)
+  bool replace = false;             // an existing `out` is replaced
   std::vector<std::string> topics;  // names ("helix/imu" or "imu"); empty = every catalog topic
   double duration = 0.0;            // s of wall time; 0 = until SIGINT/SIGTERM
   std::string vehicle_id;           // non-empty: per-vehicle topics only for this vehicle

@@ -60,11 +60,14 @@ std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
   return ~crc;
 }
 
-RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header)
+RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header,
+                                 bool replace)
     : path_(path), topic_count_(header.topics.size()) {
-  file_ = std::fopen(path.c_str(), "wb");
+  // "x": created exclusively, so an existing recording is never truncated, not even by a race.
+  file_ = std::fopen(path.c_str(), replace ? "wb" : "wbx");
   if (file_ == nullptr) {
-    reason = path + ": cannot open for writing: " + std::strerror(errno);
+    reason = errno == EEXIST ? path + ": already exists, not overwritten (--force replaces it)"
+                             : path + ": cannot open for writing: " + std::strerror(errno);
     return;
   }
   std::vector<std::uint8_t> head(std::begin(kMagic), std::end(kMagic));

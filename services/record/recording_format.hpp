@@ -43,11 +43,12 @@ struct Record {
 // CRC-32 (IEEE 802.3, the zlib one) of `bytes`, continuing from `crc`.
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc = 0);
 
-// Appends records to a new file (an existing one is replaced). Buffered: flush() pushes what was
-// appended to the operating system; close() (or the destructor) flushes and closes.
+// Appends records to a new file: an existing one is refused (a recording is a flight's data),
+// unless `replace`. Buffered: flush() pushes what was appended to the operating system; close()
+// (or the destructor) flushes and closes.
 class RecordingWriter {
  public:
-  RecordingWriter(const std::string& path, const RecordingHeader& header);
+  RecordingWriter(const std::string& path, const RecordingHeader& header, bool replace = false);
   ~RecordingWriter();
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;

@@ -249,5 +249,39 @@ TEST_F(RecordingFormat, WriterRefusesAnUnknownTopicAndAnUnwritablePath) {
       << nowhere.reason;
 }
 
+// A recording is a flight's data: a second writer on its path is refused and the first file
+// reads back whole; asked to replace, it does.
+TEST_F(RecordingFormat, AnExistingRecordingIsNotOverwrittenUnlessAsked) {
+  const std::string file = path("kept.helixrec");
+  const std::vector<std::uint8_t> payload{0, 1, 0, 0, 42};
+  {
+    RecordingWriter w(file, header_);
+    ASSERT_TRUE(w.ok()) << w.reason;
+    ASSERT_TRUE(w.append(0, 10, 20, payload));
+    ASSERT_TRUE(w.close());
+  }
+  const auto size = std::filesystem::file_size(file);
+  {
+    RecordingWriter again(file, header_);
+    EXPECT_FALSE(again.ok());
+    EXPECT_NE(again.reason.find("kept.helixrec: already exists, not overwritten"),
+              std::string::npos)
+        << again.reason;
+  }
+  EXPECT_EQ(std::filesystem::file_size(file), size);
+  {
+    RecordingReader kept(file);
+    ASSERT_TRUE(kept.ok()) << kept.reason;
+    Record r;
+    ASSERT_TRUE(kept.next(r)) << kept.reason;
+    EXPECT_EQ(r.receive_ns, 10);
+  }
+  {
+    RecordingWriter replaced(file, header_, true);
+    EXPECT_TRUE(replaced.ok()) << replaced.reason;
+  }
+  EXPECT_LT(std::filesystem::file_size(file), size);
+}
+
 }  // namespace
 }  // namespace helix::record
