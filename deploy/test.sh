@@ -31,7 +31,8 @@ suite() {
 
 # Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
 # under the sanitizers (371 s of the pass's 12 min of test CPU time, measured), and the tests of
-# label slow (the subset library's Ceres build, 3 min plain, and the flights on it).
+# label slow (the subset library's Ceres build, 3 min plain, and the flights on it: not labelled
+# integration, so -L integration leaves them out).
 SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)'
 
 # The tests and what they start built with the sanitizers, then the unit and integration tests: the
@@ -43,12 +44,16 @@ sanitize() {
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DHELIX_SANITIZE=address,undefined \
     -DHELIX_CLANG_TIDY=OFF >/dev/null
   cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests helix_integration_tests || return
-  local status=0
+  local status=0 asan_options=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizer/lsan.supp"
+  ASAN_OPTIONS="$asan_options" ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" \
+    --timeout 600 -L unit -E "$SANITIZE_EXCLUDE" || status=$?
+  # Debian's libfastrtps 2.9.1 deletes its StatisticsReaderImpl through a base of another size
+  # (new-delete-type-mismatch in RTPSReader::~RTPSReader, every DataReader destroyed): not ours,
+  # so that one check is off where Fast DDS readers are destroyed, the integration tests.
   shm_clean
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizer/lsan.supp" \
-    ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" --timeout 600 \
-    -L 'unit|integration' -LE slow -E "$SANITIZE_EXCLUDE" || status=$?
+  ASAN_OPTIONS="$asan_options:new_delete_type_mismatch=0" ctest --test-dir "$asan" \
+    --output-on-failure -j"$(nproc)" --timeout 600 -L integration -LE slow || status=$?
   shm_clean
   return "$status"
 }

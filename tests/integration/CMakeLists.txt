@@ -51,9 +51,17 @@ function(helix_integration_test target source)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
   add_dependencies(${target} ${HELIX_TEST_EXECUTABLES})
   add_dependencies(helix_integration_tests ${target})
+  # GCC 12 with -fsanitize=address warns "may be used uninitialized" inside libstdc++'s
+  # std::regex, which tests use (one of that warning's documented false positives with the
+  # sanitizers): a warning there, still an error in the plain build.
+  if(HELIX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+  endif()
   if(ARG_SLOW)
+    # One label: gtest_discover_tests writes a list-valued property out unquoted (CMake 3.25),
+    # so "integration;slow" became LABELS integration and -LE slow kept these tests.
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${ARG_TIMEOUT}
-      FIXTURES_REQUIRED subset_library LABELS "integration;slow")
+      FIXTURES_REQUIRED subset_library LABELS slow)
   else()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${ARG_TIMEOUT}
       LABELS integration)

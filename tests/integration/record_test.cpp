@@ -116,9 +116,10 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
       << recorder.output();
   ASSERT_TRUE(recorder.wait_for_output("writers on helix/sim_clock: 1", 30s)) << recorder.output();
-  Process driver(
-      {kSimDriver, "drive", "--steps", std::to_string(steps), "--out", path("truth.csv")},
-      isolated_dds_env(kDomain));
+  // And the recorder's command reader has matched the driver's writer (the sim's is the other).
+  Process driver({kSimDriver, "drive", "--steps", std::to_string(steps), "--out", path("truth.csv"),
+                  "--command-readers", "2"},
+                 isolated_dds_env(kDomain));
   ASSERT_EQ(driver.wait(60s), 0) << driver.output();
   ASSERT_EQ(sim.wait(20s), 0) << sim.output();
   std::this_thread::sleep_for(500ms);

@@ -511,7 +511,10 @@ Wire plan_on_the_wire(int domain, const std::string& security_dir) {
   Wire w;
   w.bytes = capture.bytes().size();
   const auto& bytes = capture.bytes();
-  for (const auto& sample : helix::test::sample_trajectory(kPoints).samples()) {
+  // The trajectory held by name: a range-for over a temporary's samples() read freed stack
+  // (found by the sanitizer pass on the integration tests).
+  const helix::PlannedTrajectory written = helix::test::sample_trajectory(kPoints);
+  for (const auto& sample : written.samples()) {
     const double x = sample.r_ned().x();
     unsigned char pattern[sizeof x];
     std::memcpy(pattern, &x, sizeof x);

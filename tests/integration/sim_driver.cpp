@@ -36,6 +36,7 @@ struct Options : hd::VehicleServiceOptions {
   std::string expect_health;
   std::string command_vehicle_id;  // drive: vehicle id put on the commands (default: --vehicle-id)
   std::uint32_t schema_version = helix::SCHEMA_VERSION;  // drive: put on the commands
+  int command_readers = 1;  // drive: readers of the commands to match before step 0 (a recorder)
   double speed = 0.0, climb_rate = 0.0, turn_rate = 0.0;
   double speed_tol = -1.0, climb_tol = -1.0, turn_tol = -1.0;  // < 0: not checked
 };
@@ -145,6 +146,13 @@ int drive(const Options& o) {
   }
   std::this_thread::sleep_for(200ms);
   hd::Writer<helix::ActuatorCommandPubSubType> commands(participant, helix::TOPIC_ACTUATOR_COMMAND);
+  // The sim starts once it sees this writer; other readers (a recorder) must match before the
+  // first command, or a fast lock-step run is over before they hear one.
+  if (!commands.wait_for_matched(o.command_readers, 30s)) {
+    std::cerr << "sim-driver: " << commands.matched() << " of " << o.command_readers
+              << " command readers matched within 30 s" << std::endl;
+    return 1;
+  }
   std::cout << "driver ready" << std::endl;
 
   std::string health_seen;  // last_error of the expected DEGRADED beat, once seen
@@ -315,6 +323,8 @@ int main(int argc, char** argv) {
   app.add_option("--expect-health", o.expect_health, "drive: await a DEGRADED Health with this");
   app.add_option("--command-vehicle-id", o.command_vehicle_id, "drive: vehicle id of the commands");
   app.add_option("--schema-version", o.schema_version, "drive: schema version of the commands");
+  app.add_option("--command-readers", o.command_readers,
+                 "drive: readers of the commands to match before answering step 0");
   app.add_option("--speed", o.speed);
   app.add_option("--climb-rate", o.climb_rate);
   app.add_option("--turn-rate", o.turn_rate);
