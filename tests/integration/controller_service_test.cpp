@@ -55,17 +55,6 @@ TrackingPeriod last_period(const std::string& out) {
   return p;
 }
 
-// Waits until `p` prints `text` after its first `from` characters.
-bool wait_for_output_since(const Process& p, std::size_t from, const std::string& text,
-                           std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (since(p, from).find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return false;
-}
-
 // Tracking resumed after a fault: from the plan's closest point (the vehicle flew on at the
 // plan's 20 m/s, so the goal's time is the sim time, 50 Hz steps, within 5 s; not the plan's
 // start), the truth off the plan by what it drifted meanwhile (6-32 m measured: the held trim
@@ -124,6 +113,16 @@ class ControllerService : public ::testing::Test {
     ASSERT_TRUE(controller.wait_for_output("plan " + id + ":", 10s)) << controller.output();
   }
 
+  // helix-sim in lock-step at the plan's start (level_20, 50 m up) for `duration_s` of sim time.
+  static std::unique_ptr<Process> lock_step_sim(const std::map<std::string, std::string>& env,
+                                                int duration_s, const std::string& run_id) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
+                                 "--lockstep-timeout", "30", "--duration",
+                                 std::to_string(duration_s), "--run-id", run_id},
+        env);
+  }
+
   std::filesystem::path dir_;
   std::string library_, gains_;
   std::unique_ptr<Process> server_, smoother_;
@@ -140,13 +139,11 @@ TEST_F(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
 
   Process probe({kControllerProbe, "lynx-1", "90"}, env);
   ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
-  Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
-               "--lockstep-timeout", "30", "--duration", "600", "--run-id", "controller-test"},
-              env);
+  const auto sim = lock_step_sim(env, 600, "controller-test");
   ASSERT_TRUE(probe.wait_for_output("trajectory complete", 90s))
       << probe.output() << "\n--- controller\n"
       << controller.output() << "\n--- sim\n"
-      << sim.output();
+      << sim->output();
   {
     Process hold({kHelix, "control", "hold", "--vehicle-id", "lynx-1"}, env);
     EXPECT_EQ(hold.wait(20s), 0) << hold.output() << controller.output();
@@ -196,17 +193,14 @@ TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnly
   if (HasFatalFailure()) return;
   Process probe({kControllerProbe, "lynx-1", "170"}, env);
   ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
-  Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
-               "--lockstep-timeout", "30", "--duration", "900", "--run-id", "estimator-restart"},
-              env);
+  const auto sim = lock_step_sim(env, 900, "estimator-restart");
   ASSERT_TRUE(controller.wait_for_output("engaged tracking", 60s))
       << controller.output() << "\n--- sim\n"
-      << sim.output();
+      << sim->output();
 
   const std::size_t before_kill = controller.output().size();
   estimator.reset();  // SIGKILL
-  ASSERT_TRUE(wait_for_output_since(controller, before_kill, "FAILSAFE", 10s))
-      << controller.output();
+  ASSERT_TRUE(controller.wait_for_output("FAILSAFE", 10s, before_kill)) << controller.output();
   const std::size_t failsafe_at = controller.output().size();
   const auto restarted = std::chrono::steady_clock::now();
   estimator = std::make_unique<Process>(std::vector<std::string>{kEstimator}, env);
@@ -214,7 +208,7 @@ TEST_F(ControllerService, ARestartedEstimatorReinitialisesAndTrackingResumesOnly
   std::printf("restarted estimator: health OK after %.2f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count());
   ASSERT_TRUE(initialised) << estimator->output() << "\n--- sim\n"
-                           << sim.output() << "\n--- controller\n"
+                           << sim->output() << "\n--- controller\n"
                            << controller.output();
   // Unattended, the controller stays in FAILSAFE with a usable estimate (its health does not
   // leave ERROR; --engage acts only once, from IDLE).
@@ -258,12 +252,10 @@ TEST_F(ControllerService,
                                 env);
   plan_north(env, *controller, 9, 6000);
   if (HasFatalFailure()) return;
-  Process sim({kSim, "--mode", "lockstep", "--speed", "20", "--altitude", "50",
-               "--lockstep-timeout", "30", "--duration", "900", "--run-id", "controller-restart"},
-              env);
+  const auto sim = lock_step_sim(env, 900, "controller-restart");
   ASSERT_TRUE(controller->wait_for_output("engaged tracking", 60s))
       << controller->output() << "\n--- sim\n"
-      << sim.output();
+      << sim->output();
   controller.reset();  // SIGKILL, mid-flight
 
   controller =
@@ -278,14 +270,14 @@ TEST_F(ControllerService,
   std::this_thread::sleep_for(1s);
   EXPECT_EQ(controller->output().find("engaged tracking"), std::string::npos)
       << controller->output();
-  EXPECT_EQ(sim.output().find("no ActuatorCommand"), std::string::npos) << sim.output();
+  EXPECT_EQ(sim->output().find("no ActuatorCommand"), std::string::npos) << sim->output();
 
   Process track({kHelix, "control", "track", "--vehicle-id", "lynx-1", "--timeout", "20",
                  "--until-complete", "120"},
                 env);
   EXPECT_EQ(track.wait(150s), 0) << track.output() << "\n--- controller\n"
                                  << controller->output() << "\n--- sim\n"
-                                 << sim.output();
+                                 << sim->output();
   EXPECT_NE(track.output().find("mode TRACKING"), std::string::npos) << track.output();
   EXPECT_NE(track.output().find("plan complete"), std::string::npos) << track.output();
   ASSERT_TRUE(probe.wait_for_output("trajectory complete", 30s)) << probe.output();

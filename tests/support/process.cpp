@@ -94,10 +94,11 @@ std::string Process::output() const {
   return ss.str();
 }
 
-bool Process::wait_for_output(const std::string& text, std::chrono::milliseconds timeout) {
+bool Process::wait_for_output(const std::string& text, std::chrono::milliseconds timeout,
+                              std::size_t from) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (output().find(text) != std::string::npos) {
+    if (output().find(text, from) != std::string::npos) {
       return true;
     }
     int status = 0;
@@ -106,7 +107,7 @@ bool Process::wait_for_output(const std::string& text, std::chrono::milliseconds
       status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     }
     if (exited_) {
-      return output().find(text) != std::string::npos;
+      return output().find(text, from) != std::string::npos;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

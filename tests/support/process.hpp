@@ -27,8 +27,10 @@ class Process {
   int pid() const { return pid_; }
   // Everything the process printed so far (stdout and stderr).
   std::string output() const;
-  // Waits until the output contains `text`; false on timeout or process exit.
-  bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout);
+  // Waits until the output from its `from`-th character on contains `text`; false on timeout or
+  // process exit.
+  bool wait_for_output(const std::string& text, std::chrono::milliseconds timeout,
+                       std::size_t from = 0);
 
  private:
   int pid_ = -1;
