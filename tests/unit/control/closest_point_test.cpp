@@ -61,7 +61,7 @@ TEST(ClosestPoint, MatchesBruteForceOnRandomPlans) {
       // samples from it.
       const int i = pick(rng);
       const Vec3d r =
-          plan[static_cast<std::size_t>(i)].r_ned + Vec3d(offset(rng), offset(rng), offset(rng));
+          plan[static_cast<std::size_t>(i)].r_ned + Vec3d{offset(rng), offset(rng), offset(rng)};
       std::uniform_int_distribution<int> start(std::max(0, i - 30), std::min(398, i + 30));
       const std::size_t s0 = static_cast<std::size_t>(start(rng));
       const ClosestPoint c = closest_point(plan, r, s0, 64);

@@ -26,15 +26,15 @@ using Dyn = Eigen::VectorXd;
 NominalState random_state(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   NominalState x;
-  x.r_ned = Vec3(100 * u(rng), 100 * u(rng), -100 + 20 * u(rng));
-  x.v_ned = Vec3(20 + 5 * u(rng), 5 * u(rng), 2 * u(rng));
-  x.attitude = quaternion_from_rotation_vector(Vec3(0.3 * u(rng), 0.2 * u(rng), 3.0 * u(rng)));
-  x.gyro_bias_body = 1e-4 * Vec3(u(rng), u(rng), u(rng));
-  x.accel_bias_body = 1e-2 * Vec3(u(rng), u(rng), u(rng));
-  x.wind_ne = Vec2(3 * u(rng), 3 * u(rng));
+  x.r_ned = Vec3{100 * u(rng), 100 * u(rng), -100 + 20 * u(rng)};
+  x.v_ned = Vec3{20 + 5 * u(rng), 5 * u(rng), 2 * u(rng)};
+  x.attitude = quaternion_from_rotation_vector(Vec3{0.3 * u(rng), 0.2 * u(rng), 3.0 * u(rng)});
+  x.gyro_bias_body = 1e-4 * Vec3{u(rng), u(rng), u(rng)};
+  x.accel_bias_body = 1e-2 * Vec3{u(rng), u(rng), u(rng)};
+  x.wind_ne = Vec2{3 * u(rng), 3 * u(rng)};
   x.baro_bias = u(rng);
   x.heading_bias = 0.01 * u(rng);
-  x.gnss_bias_ned = Vec3(u(rng), u(rng), u(rng));
+  x.gnss_bias_ned = Vec3{u(rng), u(rng), u(rng)};
   return x;
 }
 

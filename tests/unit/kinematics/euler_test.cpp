@@ -46,9 +46,11 @@ Euler321<double> advanced(const Euler321<double>& e, const Vec3d& rates, double 
   return {e.psi + rates(0) * t, e.theta + rates(1) * t, e.phi + rates(2) * t};
 }
 
-// d alpha/dt along e(t) = e + rates t at t = 0, by the fourth-order central difference.
+// d alpha/dt along e(t) = e + rates t at t = 0, by the fourth-order central difference: truncation
+// about h^4 |rates|^5 / 30, 5e-9 at h = 1e-3 for the fastest rates drawn (|rates| near 11 rad/s at
+// theta = 72 deg), 2e-11 at h = 2.5e-4, where rounding stays near 1e-12.
 Mat3d dcm_time_derivative(const Euler321<double>& e, const Vec3d& rates) {
-  const double h = 1e-3;
+  const double h = 2.5e-4;
   return (8.0 * (dcm_from_euler321(advanced(e, rates, h)) -
                  dcm_from_euler321(advanced(e, rates, -h))) -
           (dcm_from_euler321(advanced(e, rates, 2.0 * h)) -
@@ -98,7 +100,8 @@ TEST(Euler321FromDcm, RoundTripsAnyRotationIncludingGimbalLock) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> angle(0.0, kPi);
   for (int i = 0; i < 500; ++i) {
-    const Mat3d alpha = test::angle_axis_rotation(angle(rng) * test::random_unit_vector(rng));
+    const double magnitude = angle(rng);
+    const Mat3d alpha = test::angle_axis_rotation(magnitude * test::random_unit_vector(rng));
     const Euler321<double> e = euler321_from_dcm(alpha);
     EXPECT_LE(max_abs_difference(dcm_from_euler321(e), alpha), 8.0 * kEps);
     EXPECT_GT(e.psi, -kPi);
@@ -137,7 +140,7 @@ TEST(Euler321Rates, MatchTheFiniteDifferenceOfTheAttitude) {
   for (int i = 0; i < 200; ++i) {
     Euler321<double> e = random_euler(rng);
     e.theta *= 0.8;
-    const Vec3d omega_body(rate(rng), rate(rng), rate(rng));
+    const Vec3d omega_body{rate(rng), rate(rng), rate(rng)};
     const Vec3d euler_rates = euler321_rates_from_body_rates(e.theta, e.phi) * omega_body;
     const Mat3d expected = dcm_from_euler321(e) * test::cross_matrix(omega_body);
     EXPECT_LE(max_abs_difference(dcm_time_derivative(e, euler_rates), expected), 1e-9);
@@ -150,7 +153,7 @@ TEST(Euler321Rates, BodyRatesMatchTheFiniteDifferenceOfTheAttitude) {
   std::uniform_real_distribution<double> rate(-2.0, 2.0);
   for (int i = 0; i < 200; ++i) {
     const Euler321<double> e = random_euler(rng);
-    const Vec3d euler_rates(rate(rng), rate(rng), rate(rng));
+    const Vec3d euler_rates{rate(rng), rate(rng), rate(rng)};
     const Mat3d omega_cross =
         dcm_from_euler321(e).transpose() * dcm_time_derivative(e, euler_rates);
     const Vec3d omega_body = body_rates_from_euler321_rates(e.theta, e.phi) * euler_rates;

@@ -108,7 +108,7 @@ inline Vec3d random_unit_vector(std::mt19937_64& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   Vec3d u;
   do {
-    u = Vec3d(normal(rng), normal(rng), normal(rng));
+    u = Vec3d{normal(rng), normal(rng), normal(rng)};
   } while (u.norm() < 1e-3);
   return u.normalized();
 }

@@ -29,8 +29,10 @@ std::vector<Vec3d> sample_rotation_vectors() {
   std::uniform_real_distribution<double> angle(0.0, 3.0 * kPi);
   std::vector<Vec3d> psis;
   for (int i = 0; i < 1000; ++i) {
-    psis.push_back(std::exp(log_angle(rng)) * test::random_unit_vector(rng));
-    psis.push_back(angle(rng) * test::random_unit_vector(rng));
+    const double small = std::exp(log_angle(rng));
+    psis.push_back(small * test::random_unit_vector(rng));
+    const double large = angle(rng);
+    psis.push_back(large * test::random_unit_vector(rng));
   }
   for (double turns : {1.0, 2.0, 3.0}) {
     psis.push_back(turns * kPi * test::random_unit_vector(rng));
@@ -98,8 +100,8 @@ TEST(Skew, ActsAsTheCrossProduct) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   for (int i = 0; i < 100; ++i) {
-    const Vec3d a(u(rng), u(rng), u(rng));
-    const Vec3d b(u(rng), u(rng), u(rng));
+    const Vec3d a{u(rng), u(rng), u(rng)};
+    const Vec3d b{u(rng), u(rng), u(rng)};
     EXPECT_LE(max_abs_difference(skew(a) * b, a.cross(b)), 1e-13);
     EXPECT_EQ(skew(a) + skew(a).transpose(), Mat3d::Zero());
   }
@@ -199,7 +201,8 @@ TEST(RotationIntegral, EqualsItsSeries) {
   std::mt19937_64 rng(33);
   std::uniform_real_distribution<double> angle(0.0, 5.0);
   for (int i = 0; i < 500; ++i) {
-    const Vec3d psi = angle(rng) * test::random_unit_vector(rng);
+    const double magnitude = angle(rng);
+    const Vec3d psi = magnitude * test::random_unit_vector(rng);
     EXPECT_LE(max_abs_difference(rotation_integral(psi), test::rotation_integral_series(psi)),
               8.0 * kEps)
         << psi;

@@ -63,7 +63,7 @@ inline RandomMission random_mission(std::mt19937_64& rng) {
   const int n = 3 + static_cast<int>(unit(rng) * 6);  // 3..8 way-points
   const double speeds[] = {20.0, 30.0, 40.0};
   double chi = unit(rng) * kinematics::kTwoPi - kinematics::kPi;
-  Vec3d w(unit(rng) * 1000.0, unit(rng) * 1000.0, -100.0 * unit(rng));
+  Vec3d w{unit(rng) * 1000.0, unit(rng) * 1000.0, -100.0 * unit(rng)};
   m.waypoints_ned.push_back(w);
   for (int r = 0; r + 1 < n; ++r) {
     if (r > 0) {

@@ -116,10 +116,11 @@ TEST(TurnPrimitive, XiEtaSolveThePolygonClosure) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
     const double a = kinematics::kPi * u(rng);
-    const double b = a + deg(5.0 + 170.0 * std::abs(u(rng))) * (u(rng) < 0 ? -1 : 1);
+    const double turn = deg(5.0 + 170.0 * std::abs(u(rng)));
+    const double b = a + (u(rng) < 0 ? -turn : turn);
     const Vec3d t_prev(std::cos(a), std::sin(a), 0.0);
     const Vec3d t_next(std::cos(b), std::sin(b), 0.0);
-    const Vec3d delta_r(500 * u(rng), 500 * u(rng), 0.0);
+    const Vec3d delta_r{500 * u(rng), 500 * u(rng), 0.0};
     double xi = 0.0;
     double eta = 0.0;
     solve_xi_eta(make_corner(t_prev, t_next), delta_r, &xi, &eta);
