@@ -24,16 +24,18 @@ if(HELIX_SANITIZE)
   add_link_options(-fsanitize=${HELIX_SANITIZE})
 endif()
 
-# libFuzzer harnesses (tests/fuzz) in place of the tests: clang only; every target instrumented
-# for coverage and built with the address and undefined-behaviour sanitizers.
-option(HELIX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang) instead of the tests" OFF)
+# libFuzzer harnesses (tests/fuzz) beside the tests, in the sanitized tree (clang only): every
+# target instrumented for coverage, so one build serves the sanitizer pass and the fuzz pass.
+option(HELIX_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang, HELIX_SANITIZE with address)" OFF)
 if(HELIX_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HELIX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  if(NOT HELIX_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "HELIX_FUZZ needs the address sanitizer: -DHELIX_SANITIZE=address,undefined")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -4,11 +4,11 @@
 # isolates itself on its own domain id, so the suite runs in parallel.
 #   deploy/test.sh               the suite, the sanitizer pass, the fuzz pass (what CI runs)
 #   deploy/test.sh --suite       the suite only
-#   deploy/test.sh --sanitize    the sanitizer pass only: build-asan with the address and
-#                                undefined-behaviour sanitizers (-O1, line tables), its unit and
+#   deploy/test.sh --sanitize    the sanitizer pass only: build-sanitize (clang, the address and
+#                                undefined-behaviour sanitizers, -O1, line tables), its unit and
 #                                integration tests (not those of label slow)
-#   deploy/test.sh --fuzz [S]    the fuzz pass only: build-fuzz (clang, libFuzzer, ASan + UBSan),
-#                                each harness of tests/fuzz for S seconds (default 10)
+#   deploy/test.sh --fuzz [S]    the fuzz pass only: the libFuzzer harnesses of the same tree,
+#                                each for S seconds (default 10)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
@@ -35,24 +35,31 @@ suite() {
 # integration, so -L integration leaves them out).
 SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)'
 
-# The tests and what they start built with the sanitizers, then the unit and integration tests: the
-# services the integration tests start are the sanitized ones, so a defect in a service's own loop
-# aborts it (abort_on_error) and fails its test.
-sanitize() {
-  local asan="$ROOT/build-asan"
-  cmake -S "$ROOT" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DHELIX_SANITIZE=address,undefined \
+# One tree for the sanitizer and the fuzz passes: clang (it builds this code under ASan twice as
+# fast as GCC 12: output_feedback.cpp 26 s against 53 s), every target with ASan + UBSan and
+# libFuzzer's coverage instrumentation; the tests, every executable they start and the harnesses.
+SANITIZED="$ROOT/build-sanitize"
+sanitized_build() {
+  cmake -S "$ROOT" -B "$SANITIZED" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIX_SANITIZE=address,undefined -DHELIX_FUZZ=ON -DHELIX_FUZZ_SECONDS="${1:-10}" \
     -DHELIX_CLANG_TIDY=OFF >/dev/null
-  cmake --build "$asan" -j"$(nproc)" --target helix_unit_tests helix_integration_tests || return
+  cmake --build "$SANITIZED" -j"$(nproc)" --target "${@:2}"
+}
+
+# The unit and integration tests of the sanitized tree: the services the integration tests start
+# are the sanitized ones, so a defect in a service's own loop aborts it (abort_on_error) and fails
+# its test.
+sanitize() {
+  sanitized_build 10 helix_unit_tests helix_integration_tests helix_fuzzers || return
   local status=0 asan_options=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizer/lsan.supp"
-  ASAN_OPTIONS="$asan_options" ctest --test-dir "$asan" --output-on-failure -j"$(nproc)" \
+  ASAN_OPTIONS="$asan_options" ctest --test-dir "$SANITIZED" --output-on-failure -j"$(nproc)" \
     --timeout 600 -L unit -E "$SANITIZE_EXCLUDE" || status=$?
   # Debian's libfastrtps 2.9.1 deletes its StatisticsReaderImpl through a base of another size
   # (new-delete-type-mismatch in RTPSReader::~RTPSReader, every DataReader destroyed): not ours,
   # so that one check is off where Fast DDS readers are destroyed, the integration tests.
   shm_clean
-  ASAN_OPTIONS="$asan_options:new_delete_type_mismatch=0" ctest --test-dir "$asan" \
+  ASAN_OPTIONS="$asan_options:new_delete_type_mismatch=0" ctest --test-dir "$SANITIZED" \
     --output-on-failure -j"$(nproc)" --timeout 600 -L integration -LE slow || status=$?
   shm_clean
   return "$status"
@@ -60,12 +67,8 @@ sanitize() {
 
 # Every harness from its seeds and regressions, then S seconds of new inputs (ctest -L fuzz).
 fuzz() {
-  local build="$ROOT/build-fuzz" seconds="${1:-10}"
-  cmake -S "$ROOT" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
-    -DHELIX_FUZZ=ON -DHELIX_FUZZ_SECONDS="$seconds" -DHELIX_CLANG_TIDY=OFF >/dev/null
-  cmake --build "$build" -j"$(nproc)" --target helix_fuzzers || return
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -L fuzz || return
+  sanitized_build "${1:-10}" helix_fuzzers || return
+  ctest --test-dir "$SANITIZED" --output-on-failure -j"$(nproc)" -L fuzz || return
 }
 
 case "${1:-}" in

@@ -1,9 +1,3 @@
-# A fuzzing build (HELIX_FUZZ, clang) holds the libFuzzer harnesses and nothing else.
-if(HELIX_FUZZ)
-  add_subdirectory(fuzz)
-  return()
-endif()
-
 include(GoogleTest)
 
 add_library(helix_test_support STATIC support/process.cpp)
@@ -23,6 +17,9 @@ target_link_libraries(helix_test_trim INTERFACE helix_primitives)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(bench)
+if(HELIX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/deploy/check-format.sh)
 # clang-tidy with .clang-tidy's checks on libcore and services, from this build's compile
