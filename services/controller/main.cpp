@@ -2,7 +2,8 @@
 // (idl/control.idl, docs/control.md). Takes the motion library (durable; the controller is built
 // once per revision, with gains that must match it), the vehicle's ACCEPTED planned trajectory
 // (durable), the state fed back (helix/state_estimate, or the truth helix/vehicle_state) and mode
-// requests; publishes helix/actuator_command, helix/tracking_status and its health.
+// requests; publishes helix/actuator_command, helix/tracking_status and its health (ERROR when the
+// vehicle it commands is gone).
 // Lock-step (a SimClock with lock_step): step k answered exactly once, with the state of step k,
 // or after --lockstep-wait without it (then the stale state trips the failsafe and the simulator
 // keeps stepping); free-running: one command per control period (50 Hz).
@@ -39,6 +40,7 @@ namespace hd = helix::dds;
 namespace hc = helix::convert;
 namespace ctl = helix::control;
 using Clock = std::chrono::steady_clock;
+constexpr auto kVehicleSilence = std::chrono::seconds(1);  // SimClock comes at least at 2 Hz
 
 struct Options : hd::VehicleServiceOptions {
   std::string gains;
@@ -161,6 +163,8 @@ class ControllerService {
                 << ": start it with" << (o_.lock_step ? "out" : "") << " --lock-step" << std::endl;
       warned_ = true;
     }
+    run_finished_ = c.state() == helix::SIM_RUN_STATE_FINISHED;
+    clock_running_ = c.state() == helix::SIM_RUN_STATE_RUNNING;
     clock_time_ = hc::from_idl_time(c.stamp());
     clock_arrived_ = Clock::now();
     have_clock_ = true;
@@ -279,17 +283,46 @@ class ControllerService {
     status_writer_.write(status_);
   }
 
-  // ERROR in failsafe or with gains that do not fit the library; DEGRADED while a request or a
-  // plan was refused or nothing can be flown yet; OK otherwise.
+  // The vehicle (simulator or bridge) gone while its run is on: its SimClock writer dropped, or
+  // nobody reads the commands any more (DDS drops a dead peer after the participant lease, 5 s).
+  // Nothing after a run that FINISHED.
+  const char* vehicle_gone() {
+    const int command_readers = command_writer_.matched();
+    had_command_reader_ = had_command_reader_ || command_readers > 0;
+    if (run_finished_) return nullptr;
+    if (have_clock_ && clock_reader_.alive_writers() == 0) {
+      return "the vehicle is gone: no live SimClock writer";
+    }
+    if (had_command_reader_ && command_readers == 0) {
+      return "the vehicle is gone: no reader of helix/actuator_command";
+    }
+    return nullptr;
+  }
+
+  // The running simulator silent for kVehicleSilence: it sends a SimClock every step, and every
+  // 0.5 s while it waits for a lock-step answer.
+  bool vehicle_silent() const {
+    return have_clock_ && clock_running_ && Clock::now() - clock_arrived_ > kVehicleSilence;
+  }
+
+  // ERROR with the vehicle gone, in failsafe or with gains that do not fit the library; DEGRADED
+  // with the vehicle silent, while a request or a plan was refused or nothing can be flown yet;
+  // OK otherwise.
   void report() {
     helix::HealthState state = helix::HEALTH_STATE_OK;
     std::string reason;
     if (!controller_) {
       state = library_error_.empty() ? helix::HEALTH_STATE_STARTING : helix::HEALTH_STATE_ERROR;
       reason = library_error_.empty() ? "waiting for the motion library" : library_error_;
+    } else if (const char* gone = vehicle_gone()) {
+      state = helix::HEALTH_STATE_ERROR;
+      reason = gone;
     } else if (controller_->mode() == ctl::ControlMode::kFailsafe) {
       state = helix::HEALTH_STATE_ERROR;
       reason = std::string("FAILSAFE: ") + controller_->output().status.reason.data();
+    } else if (vehicle_silent()) {
+      state = helix::HEALTH_STATE_DEGRADED;
+      reason = "no SimClock for 1 s: the vehicle is silent";
     } else if (!request_error_.empty() || !plan_error_.empty()) {
       state = helix::HEALTH_STATE_DEGRADED;
       reason = !request_error_.empty() ? request_error_ : plan_error_;
@@ -324,7 +357,9 @@ class ControllerService {
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
   bool have_clock_ = false, warned_ = false, engaged_ = true;
-  bool answered_any_ = false;  // lock-step: a step was answered in this run
+  bool answered_any_ = false;                          // lock-step: a step was answered in this run
+  bool had_command_reader_ = false;                    // a reader of the commands was matched once
+  bool run_finished_ = false, clock_running_ = false;  // the last SimClock's run state
   double clock_time_ = 0.0;
   Clock::time_point clock_arrived_{};
   std::uint64_t sequence_ = 0;

@@ -7,8 +7,10 @@
 // Restarts (kill -9, then a new process): a restarted estimator re-initialises and the
 // controller stays in FAILSAFE until asked to track again; a restarted controller gets the
 // durable plan back and, on request, tracks it from the plan's closest point.
+// Killing the simulator: the controller and the estimator report the vehicle lost on health.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -177,6 +179,49 @@ TEST_F(ControllerService, FliesAShortPlanAndFailsSafeWhenTheEstimatorDies) {
   EXPECT_TRUE(controller.wait_for_output("FAILSAFE", 5s)) << controller.output();
   controller.terminate();
   EXPECT_EQ(controller.wait(10s), 0) << controller.output();
+}
+
+// The simulator killed mid-flight: the controller and the estimator both report the vehicle on
+// their health, silent (DEGRADED: no SimClock, no IMU sample for 1 s) and then gone (ERROR: DDS
+// drops the dead peer's writers after the participant lease, 5 s), and keep running.
+TEST_F(ControllerService, ReportsTheVehicleLostWhenTheSimDies) {
+  const auto env = isolated_dds_env(178);
+  start_planning(env);
+  Process controller({kController, "--gains", gains_, "--lock-step", "--engage", "tracking"}, env);
+  Process estimator({kEstimator}, env);
+  plan_north(env, controller, 7, 3000);
+  if (HasFatalFailure()) return;
+  auto sim = lock_step_sim(env, 600, "vehicle-lost-test");
+  ASSERT_TRUE(controller.wait_for_output("engaged tracking", 30s)) << controller.output();
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(controller.output().find("the vehicle is"), std::string::npos) << controller.output();
+  const auto killed = std::chrono::steady_clock::now();
+  const auto since_kill = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  };
+  sim.reset();  // SIGKILL
+  double silent[2] = {-1, -1}, gone[2] = {-1, -1};
+  Process* service[2] = {&controller, &estimator};
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(service[i]->wait_for_output("the vehicle is silent", 10s)) << service[i]->output();
+    silent[i] = since_kill();
+  }
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(service[i]->wait_for_output("the vehicle is gone", 10s)) << service[i]->output();
+    gone[i] = since_kill();
+  }
+  std::printf(
+      "sim killed: the vehicle silent on the controller's health after %.2f s, the "
+      "estimator's %.2f s; gone after %.2f s and %.2f s\n",
+      silent[0], silent[1], gone[0], gone[1]);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(silent[i], 1.5) << i;
+    EXPECT_LT(gone[i], 7.0) << i;
+  }
+  controller.terminate();
+  EXPECT_EQ(controller.wait(10s), 0) << controller.output();
+  estimator.terminate();
+  EXPECT_EQ(estimator.wait(10s), 0) << estimator.output();
 }
 
 // The estimator killed mid-flight: the controller goes FAILSAFE (holds the level trim); a new
