@@ -5,7 +5,7 @@
 #   deploy/test.sh               the suite, the sanitizer pass, the fuzz pass (what CI runs)
 #   deploy/test.sh --suite       the suite only
 #   deploy/test.sh --sanitize    the sanitizer pass only: build-sanitize (clang, the address and
-#                                undefined-behaviour sanitizers, -O1, line tables), its unit and
+#                                undefined-behaviour sanitizers, -O2, line tables), its unit and
 #                                integration tests (not those of label slow)
 #   deploy/test.sh --fuzz [S]    the fuzz pass only: the libFuzzer harnesses of the same tree,
 #                                each for S seconds (default 10)
@@ -37,12 +37,13 @@ SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(Defa
 
 # One tree for the sanitizer and the fuzz passes: clang (it builds this code under ASan twice as
 # fast as GCC 12: output_feedback.cpp 26 s against 53 s), every target with ASan + UBSan and
-# libFuzzer's coverage instrumentation; the tests, every executable they start and the harnesses.
+# libFuzzer's coverage instrumentation (not of Eigen and Ceres: tests/fuzz/coverage_ignorelist.txt);
+# the tests, every executable they start and the harnesses.
 SANITIZED="$ROOT/build-sanitize"
 sanitized_build() {
   cmake -S "$ROOT" -B "$SANITIZED" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIX_SANITIZE=address,undefined -DHELIX_FUZZ=ON -DHELIX_FUZZ_SECONDS="${1:-10}" \
-    -DHELIX_CLANG_TIDY=OFF >/dev/null
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIX_SANITIZE=address,undefined -DHELIX_FUZZ=ON \
+    -DHELIX_FUZZ_SECONDS="${1:-10}" -DHELIX_CLANG_TIDY=OFF >/dev/null
   cmake --build "$SANITIZED" -j"$(nproc)" --target "${@:2}"
 }
 
