@@ -1,4 +1,5 @@
-# libFuzzer harnesses (configure with -DHELIX_FUZZ=ON and clang: deploy/test.sh --fuzz): every
+# libFuzzer harnesses (clang, -DHELIX_SANITIZE=address,undefined -DHELIX_FUZZ=ON, the sanitizer
+# pass's tree: deploy/test.sh --fuzz): every
 # file and sample helix reads from outside, each into the code that reads it, under ASan and
 # UBSan. `ctest -L fuzz` runs each for HELIX_FUZZ_SECONDS from the seeds (the repository's files,
 # and library files and CDR samples made by helix_fuzz_seeds); corpora grow in the build tree between runs.
