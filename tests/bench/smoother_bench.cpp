@@ -36,9 +36,11 @@ std::vector<MissionFile> random_missions(int count) {
     Vec3d w = Vec3d::Zero();
     m.waypoints_ned.push_back(w);
     for (int r = 0; r + 1 < n; ++r) {
-      if (r > 0)
-        chi += unit(rng) < 0.5 ? (5.0 + 170.0 * unit(rng)) * kinematics::kPi / 180
-                               : -(5.0 + 170.0 * unit(rng)) * kinematics::kPi / 180;
+      if (r > 0) {
+        const bool left = unit(rng) < 0.5;
+        const double turn = (5.0 + 170.0 * unit(rng)) * kinematics::kPi / 180;
+        chi += left ? turn : -turn;
+      }
       const double length = unit(rng) < 0.3 ? 150 + 250 * unit(rng) : 400 + 2600 * unit(rng);
       const double dz = unit(rng) < 0.4 ? (unit(rng) < 0.5 ? -1 : 1) * (10 + 70 * unit(rng)) : 0.0;
       w += Vec3d(length * std::cos(chi), length * std::sin(chi), dz);
