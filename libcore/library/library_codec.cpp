@@ -90,10 +90,6 @@ std::uint32_t image_crc(std::span<const std::uint8_t> image) {
   return crc32(image.subspan(kLibraryHeaderSize), crc32(image.subspan(kVersionOffset, 16)));
 }
 
-[[noreturn]] void fail(const std::string& origin, const std::string& problem) {
-  throw LibraryFileError(origin + ": " + problem);
-}
-
 // ---------------------------------------------------------------------------------------------
 // The records, field by field in file order. `io` is a Writer (const records) or a Reader
 // (records to fill); the label names the field in the Reader's messages.
@@ -264,8 +260,8 @@ class Writer {
  private:
   void count(std::size_t n, const char* what) {
     if (n > std::numeric_limits<std::uint32_t>::max()) {
-      fail(origin_, "cannot encode: the " + std::string(what) + " " + std::to_string(n) +
-                        " does not fit the format's 32 bits");
+      throw LibraryFileError(origin_, "cannot encode: the " + std::string(what) + " " +
+                                          std::to_string(n) + " does not fit the format's 32 bits");
     }
     u32(static_cast<std::uint32_t>(n));
   }
@@ -325,8 +321,9 @@ class Reader {
     need(1, what);
     const std::uint8_t byte = payload_[pos_++];
     if (byte > 1) {
-      fail(origin_, "invalid value " + std::to_string(byte) + " for the boolean " + what +
-                        " at byte " + std::to_string(at) + " (0 or 1)");
+      throw LibraryFileError(origin_, "invalid value " + std::to_string(byte) +
+                                          " for the boolean " + what + " at byte " +
+                                          std::to_string(at) + " (0 or 1)");
     }
     x = byte == 1;
   }
@@ -361,18 +358,20 @@ class Reader {
     u32(n32, what);
     const std::uint64_t n = n32;
     if (n * element_size > remaining()) {
-      fail(origin_, "implausible " + std::string(what) + " " + std::to_string(n) + " at byte " +
-                        std::to_string(at) + ": " + std::to_string(remaining()) +
-                        " bytes are left and each element needs at least " +
-                        std::to_string(element_size));
+      throw LibraryFileError(origin_, "implausible " + std::string(what) + " " + std::to_string(n) +
+                                          " at byte " + std::to_string(at) + ": " +
+                                          std::to_string(remaining()) +
+                                          " bytes are left and each element needs at least " +
+                                          std::to_string(element_size));
     }
     return static_cast<std::size_t>(n);
   }
 
   void need(std::size_t n, const char* what) {
     if (remaining() < n) {
-      fail(origin_, "truncated at byte " + std::to_string(kLibraryHeaderSize + payload_.size()) +
-                        " (reading " + what + " at byte " + std::to_string(file_offset()) + ")");
+      throw LibraryFileError(
+          origin_, "truncated at byte " + std::to_string(kLibraryHeaderSize + payload_.size()) +
+                       " (reading " + what + " at byte " + std::to_string(file_offset()) + ")");
     }
   }
 
@@ -390,9 +389,10 @@ void check_turn_rate_copies(const MotionLibrary& library, const std::vector<doub
     const Trim& t = library.trims[i];
     const double rate = t.condition.turn_rate;
     if (copies[i] != rate && !(std::isnan(copies[i]) && std::isnan(rate))) {
-      fail(origin, record_label("trims", i, t.id, t.name) + ": the version-1 copy of the turn " +
-                       "rate, " + shortest(copies[i]) + ", differs from condition.turn_rate " +
-                       shortest(rate));
+      throw LibraryFileError(origin, record_label("trims", i, t.id, t.name) +
+                                         ": the version-1 copy of the turn " + "rate, " +
+                                         shortest(copies[i]) +
+                                         ", differs from condition.turn_rate " + shortest(rate));
     }
   }
 }
@@ -403,25 +403,28 @@ MotionLibrary decode(std::span<const std::uint8_t> bytes, const std::string& ori
   const std::uint32_t stored_crc = get_u32(bytes, kCrcOffset);
   const std::uint32_t computed_crc = image_crc(bytes);
   if (stored_crc != computed_crc) {
-    fail(origin, "checksum mismatch (CRC-32 stored " + hex32(stored_crc) + ", computed " +
-                     hex32(computed_crc) + "): the file is corrupt");
+    throw LibraryFileError(origin, "checksum mismatch (CRC-32 stored " + hex32(stored_crc) +
+                                       ", computed " + hex32(computed_crc) +
+                                       "): the file is corrupt");
   }
   const std::uint32_t flags = get_u32(bytes, kFlagsOffset);
   if (flags != 0) {
-    fail(origin, "unsupported flags " + hex32(flags) + " (this build knows none)");
+    throw LibraryFileError(origin,
+                           "unsupported flags " + hex32(flags) + " (this build knows none)");
   }
 
   Reader r(bytes.subspan(kLibraryHeaderSize), get_u32(bytes, kVersionOffset), origin);
   MotionLibrary library;
   payload(r, library);
   if (r.remaining() != 0) {
-    fail(origin, std::to_string(r.remaining()) + " unexpected bytes after the library at byte " +
-                     std::to_string(r.file_offset()));
+    throw LibraryFileError(origin, std::to_string(r.remaining()) +
+                                       " unexpected bytes after the library at byte " +
+                                       std::to_string(r.file_offset()));
   }
   check_turn_rate_copies(library, r.turn_rate_copies, origin);
   const std::vector<std::string> problems = validate_library(library);
   if (!problems.empty()) {
-    fail(origin, "invalid library: " + summarize_problems(problems));
+    throw LibraryFileError(origin, "invalid library: " + summarize_problems(problems));
   }
   return library;
 }
@@ -440,21 +443,25 @@ void check_library_header(std::span<const std::uint8_t> header, std::uint64_t im
                           const std::string& origin) {
   const std::size_t magic_bytes = std::min<std::size_t>(header.size(), kLibraryMagic.size());
   if (!std::equal(header.begin(), header.begin() + magic_bytes, kLibraryMagic.begin())) {
-    fail(origin, "bad magic: not a helix motion-library file (it should start with \"HELIXLIB\")");
+    throw LibraryFileError(
+        origin, "bad magic: not a helix motion-library file (it should start with \"HELIXLIB\")");
   }
   if (image_size < kFlagsOffset) {
-    fail(origin, "truncated at byte " + std::to_string(image_size) + " (the header is " +
-                     std::to_string(kLibraryHeaderSize) + " bytes)");
+    throw LibraryFileError(origin, "truncated at byte " + std::to_string(image_size) +
+                                       " (the header is " + std::to_string(kLibraryHeaderSize) +
+                                       " bytes)");
   }
   const std::uint32_t version = get_u32(header, kVersionOffset);
   if (version < kLibraryOldestFormatVersion || version > kLibraryFormatVersion) {
-    fail(origin, "unsupported format version " + std::to_string(version) +
-                     " (this build reads versions " + std::to_string(kLibraryOldestFormatVersion) +
-                     " to " + std::to_string(kLibraryFormatVersion) + ")");
+    throw LibraryFileError(origin, "unsupported format version " + std::to_string(version) +
+                                       " (this build reads versions " +
+                                       std::to_string(kLibraryOldestFormatVersion) + " to " +
+                                       std::to_string(kLibraryFormatVersion) + ")");
   }
   if (image_size < kLibraryHeaderSize) {
-    fail(origin, "truncated at byte " + std::to_string(image_size) + " (the header is " +
-                     std::to_string(kLibraryHeaderSize) + " bytes)");
+    throw LibraryFileError(origin, "truncated at byte " + std::to_string(image_size) +
+                                       " (the header is " + std::to_string(kLibraryHeaderSize) +
+                                       " bytes)");
   }
   const std::uint64_t payload_size = get_u64(header, kSizeOffset);
   const std::uint64_t present = image_size - kLibraryHeaderSize;
@@ -463,19 +470,21 @@ void check_library_header(std::span<const std::uint8_t> header, std::uint64_t im
         payload_size > std::numeric_limits<std::uint64_t>::max() - kLibraryHeaderSize
             ? "more than 2^64"
             : std::to_string(payload_size + kLibraryHeaderSize);
-    fail(origin, "truncated at byte " + std::to_string(image_size) + " (the header announces " +
-                     expected + " bytes)");
+    throw LibraryFileError(origin, "truncated at byte " + std::to_string(image_size) +
+                                       " (the header announces " + expected + " bytes)");
   }
   if (payload_size < present) {
-    fail(origin, std::to_string(present - payload_size) + " unexpected bytes after byte " +
-                     std::to_string(payload_size + kLibraryHeaderSize) + " (end of the payload)");
+    throw LibraryFileError(
+        origin, std::to_string(present - payload_size) + " unexpected bytes after byte " +
+                    std::to_string(payload_size + kLibraryHeaderSize) + " (end of the payload)");
   }
 }
 
 std::vector<std::uint8_t> encode_library(const MotionLibrary& library, const std::string& origin) {
   const std::vector<std::string> problems = validate_library(library);
   if (!problems.empty()) {
-    fail(origin, "cannot encode an invalid library: " + summarize_problems(problems));
+    throw LibraryFileError(origin,
+                           "cannot encode an invalid library: " + summarize_problems(problems));
   }
   Writer w(origin);
   w.bytes.reserve(encoded_size(library));

@@ -19,6 +19,8 @@ namespace helix::library {
 // have 5678 bytes)".
 struct LibraryFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  LibraryFileError(const std::string& origin, const std::string& problem)
+      : std::runtime_error(origin + ": " + problem) {}
 };
 
 inline constexpr std::array<std::uint8_t, 8> kLibraryMagic = {'H', 'E', 'L', 'I',

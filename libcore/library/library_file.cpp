@@ -18,10 +18,6 @@
 namespace helix::library {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& problem) {
-  throw LibraryFileError(path + ": " + problem);
-}
-
 std::string errno_text(int error) { return std::strerror(error); }
 
 }  // namespace
@@ -38,7 +34,7 @@ void save_library(const MotionLibrary& library, const std::string& path) {
 MotionLibrary load_library(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
-    fail(path, "cannot open: " + errno_text(errno));
+    throw LibraryFileError(path, "cannot open: " + errno_text(errno));
   }
   struct FdCloser {
     int fd;
@@ -46,10 +42,10 @@ MotionLibrary load_library(const std::string& path) {
   } closer{fd};
   struct stat info {};
   if (::fstat(fd, &info) != 0) {
-    fail(path, "cannot stat: " + errno_text(errno));
+    throw LibraryFileError(path, "cannot stat: " + errno_text(errno));
   }
   if (!S_ISREG(info.st_mode)) {
-    fail(path, "not a regular file");
+    throw LibraryFileError(path, "not a regular file");
   }
   const auto file_size = static_cast<std::uint64_t>(info.st_size);
 
@@ -61,7 +57,7 @@ MotionLibrary load_library(const std::string& path) {
         continue;
       }
       if (n < 0) {
-        fail(path, "cannot read: " + errno_text(errno));
+        throw LibraryFileError(path, "cannot read: " + errno_text(errno));
       }
       if (n == 0) {
         break;
@@ -76,7 +72,7 @@ MotionLibrary load_library(const std::string& path) {
   const std::size_t header_size =
       read_at_most(header.data(), std::min<std::uint64_t>(file_size, kLibraryHeaderSize));
   if (header_size != std::min<std::uint64_t>(file_size, kLibraryHeaderSize)) {
-    fail(path, "changed while being read");
+    throw LibraryFileError(path, "changed while being read");
   }
   check_library_header(std::span(header).first(header_size), file_size, path);
 
@@ -86,7 +82,7 @@ MotionLibrary load_library(const std::string& path) {
   std::uint8_t extra = 0;
   if (read_at_most(bytes.data() + kLibraryHeaderSize, rest) != rest ||
       read_at_most(&extra, 1) != 0) {
-    fail(path, "changed while being read");
+    throw LibraryFileError(path, "changed while being read");
   }
   return decode_library(bytes, path);
 }

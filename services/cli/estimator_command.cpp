@@ -18,6 +18,7 @@
 #include "estimator/estimator_config.hpp"
 #include "evaluation/monte_carlo.hpp"
 #include "sim/sim_config.hpp"
+#include "text_format.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::cli {
@@ -38,12 +39,6 @@ struct EvaluateOptions {
   bool json = false;
   std::string plot;
 };
-
-std::string fixed(double v, int digits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << v;
-  return out.str();
-}
 
 void print_table(const ev::EvaluationResult& r, const EvaluateOptions& o, double wall) {
   std::cout << "estimator evaluation: " << r.runs << " runs (" << r.runs_ok << " complete) of "

@@ -11,6 +11,7 @@
 #include "library/library_file.hpp"
 #include "library_runner.hpp"
 #include "smoother/kinematic_library.hpp"
+#include "text_format.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 namespace helix::cli {
@@ -84,8 +85,6 @@ nlohmann::json to_json(const library::SolverReport& r) {
           {"optimality", r.optimality},
           {"solve_time", r.solve_time}};
 }
-
-nlohmann::json vec(const library::Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json info_json(const library::MotionLibrary& lib) {
   nlohmann::json out = {{"library_id", lib.library_id},

@@ -18,6 +18,7 @@
 #include "smoother/kinematic_library.hpp"
 #include "smoother/mission_file.hpp"
 #include "smoother/smoother.hpp"
+#include "text_format.hpp"
 
 namespace helix::cli {
 
@@ -39,8 +40,6 @@ struct PlanCommandOptions {
   bool remote = false;
   RemotePlanOptions remote_options;
 };
-
-nlohmann::json vec(const library::Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 
 double deg(double rad) { return rad * 180.0 / kinematics::kPi; }
 

@@ -17,14 +17,13 @@
 #include "mission_convert.hpp"
 #include "plan_remote.hpp"
 #include "planningPubSubTypes.h"
+#include "text_format.hpp"
 
 namespace helix::cli {
 
 namespace {
 
 namespace hd = helix::dds;
-
-nlohmann::json vec(const helix::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 std::string seconds(double s) {
   std::ostringstream out;

@@ -16,6 +16,7 @@
 #include "flight/flight_csv.hpp"
 #include "flight/paper_criteria.hpp"
 #include "flight_json.hpp"
+#include "text_format.hpp"
 
 namespace helix::cli {
 namespace {
@@ -73,12 +74,6 @@ flight::PlanKind plan_kind(const std::string& plan) {
   if (plan == "instant") return flight::PlanKind::kInstant;
   if (plan == "cosine") return flight::PlanKind::kCosine;
   return flight::PlanKind::kCompatibilized;
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
 }
 
 std::string report_markdown(const std::vector<Run>& runs,

@@ -13,11 +13,10 @@
 namespace helix::kinematics {
 namespace {
 
+using test::kEps;
 using test::Mat3d;
 using test::max_abs_difference;
 using test::Vec3d;
-
-constexpr double kEps = 2.220446049250313e-16;
 
 // The elementary rotations, written out independently of the library.
 Mat3d about_e3(double a) {

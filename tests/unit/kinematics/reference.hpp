@@ -12,6 +12,9 @@ using Mat3d = Eigen::Matrix3d;
 using Vec3d = Eigen::Vector3d;
 using Mat3l = Eigen::Matrix<long double, 3, 3>;
 
+// The double's machine epsilon (2^-52): the tolerances are multiples of it.
+constexpr double kEps = 2.220446049250313e-16;
+
 // a x built column by column from Eigen's cross product.
 inline Mat3d cross_matrix(const Vec3d& a) {
   Mat3d m;

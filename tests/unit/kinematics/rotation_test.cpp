@@ -15,11 +15,10 @@ namespace helix::kinematics {
 namespace {
 
 using test::angle_axis_rotation;
+using test::kEps;
 using test::Mat3d;
 using test::max_abs_difference;
 using test::Vec3d;
-
-constexpr double kEps = 2.220446049250313e-16;
 
 // Rotation vectors with directions uniform on the sphere and angles from 1e-12 to 3 pi: half
 // log-uniform, half uniform, plus the whole turns pi, 2 pi and 3 pi.

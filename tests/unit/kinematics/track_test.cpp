@@ -11,9 +11,8 @@
 namespace helix::kinematics {
 namespace {
 
+using test::kEps;
 using test::Vec3d;
-
-constexpr double kEps = 2.220446049250313e-16;
 
 TEST(TrackAngle, SignInAllFourQuadrants) {
   // NED: e1 North, e2 East. chi grows from North towards East.

@@ -14,12 +14,11 @@
 namespace helix::kinematics {
 namespace {
 
+using test::kEps;
 using test::Mat3d;
 using test::max_abs_difference;
 using test::RigidBodyState;
 using test::Vec3d;
-
-constexpr double kEps = 2.220446049250313e-16;
 
 struct TrimCase {
   std::string name;

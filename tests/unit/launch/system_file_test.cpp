@@ -8,7 +8,7 @@ namespace hl = helix::launch;
 
 namespace {
 
-const char* kSystem = R"(
+const char* kDemoSystem = R"(
 name: demo
 domain: 7
 stop_grace: 2.5
@@ -46,7 +46,7 @@ const std::string kMinimal = "processes:\n  - {name: a, executable: x}\n";
 }  // namespace
 
 TEST(SystemFile, ReadsEveryField) {
-  const auto r = parsed(kSystem);
+  const auto r = parsed(kDemoSystem);
   ASSERT_TRUE(r.ok()) << r.reason;
   const hl::SystemFile& s = r.system;
   EXPECT_EQ(s.name, "demo");
@@ -142,7 +142,7 @@ TEST(SystemFile, AMissingFileIsNamed) {
 }
 
 TEST(SystemFile, SubstitutesBuiltinsThenTheFilesVars) {
-  const auto r = parsed(kSystem);
+  const auto r = parsed(kDemoSystem);
   ASSERT_TRUE(r.ok()) << r.reason;
   const auto s = hl::substitute(
       r.system, {{"run_dir", "/runs/1"}, {"domain", "42"}, {"system_dir", "/deploy"}}, "sys.yaml");

@@ -13,7 +13,7 @@
 namespace helix::sim {
 namespace {
 
-constexpr double kStep = 0.02;
+using test::kStep;
 
 vehicle::ControlLimits wide_limits() {
   vehicle::ControlLimits l;

@@ -12,7 +12,7 @@
 namespace helix::sim {
 namespace {
 
-constexpr double kStep = 0.02;
+using test::kStep;
 
 Truth constant_truth(std::uint64_t k) {
   Truth t;

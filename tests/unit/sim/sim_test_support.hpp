@@ -8,6 +8,9 @@
 
 namespace helix::sim::test {
 
+// The simulator's step in these tests: 50 Hz, the control period of the paper's experiment.
+constexpr double kStep = 0.02;
+
 inline const vehicle::VehicleParams& lynx() {
   static const vehicle::VehicleParams p =
       vehicle::load_vehicle_file(std::string(HELIX_VEHICLE_DATA_DIR) + "/lynx.yaml");
