@@ -28,6 +28,9 @@ add_custom_command(
   COMMENT "fastddsgen idl/*.idl"
   VERBATIM)
 
+# The generated files alone (deploy/check-tidy.sh's file-by-file tree needs only the headers).
+add_custom_target(helix_idl_generated DEPENDS ${HELIX_IDL_OUTPUTS})
+
 add_library(helix_idl STATIC ${HELIX_IDL_SOURCES})
 target_include_directories(helix_idl SYSTEM PUBLIC ${HELIX_IDL_OUT})
 target_link_libraries(helix_idl PUBLIC fastrtps fastcdr)

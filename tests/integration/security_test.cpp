@@ -154,8 +154,6 @@ fs::path Security::root_;
 bool Security::made_ = false;
 std::string Security::make_output_;
 
-}  // namespace
-
 TEST_F(Security, EveryIdentityOfTheCatalogPassesItsChecks) {
   const auto identities = catalog_identities();
   EXPECT_EQ(identities.size(), 8u);
@@ -275,8 +273,6 @@ TEST_F(Security, AServiceGivenBadSecurityRefusesToStartNamingTheProblem) {
       << smoother.output();
 }
 
-namespace {
-
 // Who else tries to command the vehicle.
 enum class Stranger {
   kNoCertificate,      // a plain participant
@@ -366,8 +362,6 @@ Commanded command_with_a_stranger(int domain, const std::string& security_dir,
   return c;
 }
 
-}  // namespace
-
 TEST_F(Security, AParticipantWithoutACertificateCannotCommandTheSim) {
   const Commanded c = command_with_a_stranger(201, dir(), "", Stranger::kNoCertificate);
   EXPECT_GT(c.states, 100u);
@@ -421,8 +415,6 @@ TEST_F(Security, ForgedPermissionsOnARealCertificateAreRefusedByTheSim) {
   EXPECT_EQ(c.stranger_matched, 0);
   EXPECT_EQ(c.stranger_applied, 0u);
 }
-
-namespace {
 
 // The UDP payloads to a domain's RTPS ports (7400 + 250 d ... + 249) seen on the loopback
 // interface, captured with a packet socket (needs CAP_NET_RAW) until stop().
@@ -534,8 +526,6 @@ bool may_capture() {
   return true;
 }
 
-}  // namespace
-
 TEST_F(Security, ThePlanIsNotOnTheWireInClear) {
   if (!may_capture()) GTEST_SKIP() << "capturing the loopback needs CAP_NET_RAW (CI runs as root)";
   const Wire w = plan_on_the_wire(205, dir());
@@ -554,3 +544,5 @@ TEST_F(Security, APlainPlanIsOnTheWireInClear) {
   std::printf("plain: %zu bytes captured, %zu of %zu plan samples in clear\n", w.bytes, w.in_clear,
               w.samples);
 }
+
+}  // namespace
