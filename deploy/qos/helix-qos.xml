@@ -7,6 +7,10 @@
   helix.durable  motion library, planned trajectories: RELIABLE + TRANSIENT_LOCAL,
                  KEEP_LAST 1 per instance, so a late joiner gets the last value.
                  Writer heartbeat 100 ms so late joiners are served fast (platform trap 4).
+                 ASYNCHRONOUS: the DDS layer sends these writers through the participant's
+                 flow controller "helix.paced" (128 KB per 2 ms, services/dds participant.hpp),
+                 so a late joiner's 64 plans (14 MB) arrive paced instead of as one burst that
+                 overflows its socket (thousands of datagrams dropped and repaired).
   helix.stream   high-rate streams (truth state, sensors, estimate, actuator commands,
                  tracking status, clock): RELIABLE, volatile, KEEP_LAST 8, 200 ms deadline
                  (10 missed samples at 50 Hz).
@@ -126,6 +130,7 @@
           <lease_duration><sec>2</sec></lease_duration>
           <announcement_period><sec>0</sec><nanosec>500000000</nanosec></announcement_period>
         </liveliness>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>

@@ -4,7 +4,9 @@
 //   read-trajectory --points N [--timeout-ms T]: wait for the trajectory, compare every
 //     field with the expected one; exit 0 when identical, 2 when different, 3 on timeout.
 //   read-plan --vehicle-id V [--timeout-ms T]: join late and print the vehicle's current plan,
-//     "plan of V: request R of Q, S samples"; exit 3 when none arrives within T ms.
+//     "plan of V: request R of Q, S samples, M ms after the reader was created, D datagrams
+//     dropped" (D: what the kernel dropped on this process's full UDP sockets, /proc/net/udp);
+//     exit 3 when none arrives within T ms.
 //   write-malformed --vehicle-id V [--hold-ms T]: publish on helix/path_request a PathRequest
 //     whose bytes are not a sample (the hover_at_start boolean byte is 2), print "written" once
 //     a reader matched and acknowledged it, keep the writer T ms.
@@ -13,7 +15,11 @@
 // --participant-profile P the participant profile (e.g. helix.participant.shm).
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,17 +78,46 @@ int read_trajectory(std::size_t points, long timeout_ms) {
   return 0;
 }
 
+// Datagrams the kernel dropped because one of this process's UDP sockets was full: the "drops"
+// column of /proc/self/net/udp for the sockets among /proc/self/fd.
+unsigned long long udp_drops() {
+  std::set<std::string> inodes;
+  for (const auto& fd : std::filesystem::directory_iterator("/proc/self/fd")) {
+    std::error_code error;
+    const std::string target = std::filesystem::read_symlink(fd.path(), error).string();
+    if (!error && target.rfind("socket:[", 0) == 0) {
+      inodes.insert(target.substr(8, target.size() - 9));
+    }
+  }
+  std::ifstream table("/proc/self/net/udp");
+  std::string line;
+  std::getline(table, line);  // the header
+  unsigned long long drops = 0;
+  while (std::getline(table, line)) {
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    for (std::string field; fields >> field;) f.push_back(field);
+    if (f.size() >= 13 && inodes.count(f[9]) != 0) drops += std::stoull(f[12]);
+  }
+  return drops;
+}
+
 int read_plan(const std::string& vehicle_id, long timeout_ms) {
   helix::dds::Participant participant(options("helix_dds_probe.plan"));
   helix::dds::Reader<helix::PlannedTrajectoryPubSubType> reader(participant,
                                                                 helix::TOPIC_PLANNED_TRAJECTORY);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::milliseconds(timeout_ms);
   helix::PlannedTrajectory plan;
   while (std::chrono::steady_clock::now() < deadline) {
     if (reader.take(plan, std::chrono::milliseconds(100)) &&
         plan.vehicle_id().to_string() == vehicle_id) {
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
       std::cout << "plan of " << vehicle_id << ": request " << plan.request_id() << " of "
-                << plan.requester().to_string() << ", " << plan.samples().size() << " samples"
+                << plan.requester().to_string() << ", " << plan.samples().size() << " samples, "
+                << ms << " ms after the reader was created, " << udp_drops() << " datagrams dropped"
                 << std::endl;
       return 0;
     }

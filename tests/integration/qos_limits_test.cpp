@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstring>
 
 #include "common.h"
 #include "helix_dds/environment.hpp"
@@ -51,6 +52,39 @@ TEST(QosLimits, EveryClassHoldsTheContractsVehicles) {
   EXPECT_GE(reply.history().depth, 4 * static_cast<int>(helix::MAX_OUTSTANDING_REQUESTS));
   EXPECT_EQ(participant.reader_qos(hd::reader_profile(hd::TopicClass::kReply)).history().depth,
             reply.history().depth);
+}
+
+// A late joiner of MAX_VEHICLES durable plans got them as one 14 MB burst that overflowed its
+// socket (thousands of datagrams dropped, SmootherService.MoreVehiclesThanItsLimit...): durable
+// writers publish through the participant's paced flow controller, whose burst fits Linux's
+// default receive buffer (net.core.rmem_default, 212992 bytes on Debian 12); the streams stay
+// synchronous (no pacing delay on the control loop).
+TEST(QosLimits, DurableWritersArePacedToFitADefaultSocketBuffer) {
+  hd::ParticipantOptions options;
+  options.domain_id = 129;
+  options.qos_file = hd::resolve_qos_file("");
+  options.name = "qos_limits_test";
+  hd::Participant participant(options);
+  const auto durable = participant.writer_qos(hd::writer_profile(hd::TopicClass::kDurable));
+  EXPECT_EQ(durable.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_STREQ(durable.publish_mode().flow_controller_name, hd::kPacedFlowController);
+  for (const auto topic_class : {hd::TopicClass::kStream, hd::TopicClass::kCommand,
+                                 hd::TopicClass::kReply, hd::TopicClass::kHealth}) {
+    EXPECT_EQ(participant.writer_qos(hd::writer_profile(topic_class)).publish_mode().kind,
+              fdds::SYNCHRONOUS_PUBLISH_MODE)
+        << hd::writer_profile(topic_class);
+  }
+  int paced = 0;
+  for (const auto& controller : participant.native().get_qos().flow_controllers()) {
+    if (controller->name != nullptr &&
+        std::strcmp(controller->name, hd::kPacedFlowController) == 0) {
+      ++paced;
+      EXPECT_GT(controller->max_bytes_per_period, 0);
+      EXPECT_LE(controller->max_bytes_per_period, 212992);
+      EXPECT_GT(controller->period_ms, 0U);
+    }
+  }
+  EXPECT_EQ(paced, 1);
 }
 
 }  // namespace

@@ -45,6 +45,13 @@ double number_after(const std::string& out, const std::string& label) {
   return value;
 }
 
+// The number just before the first `label` in `out`, "... 12 label" (-1 when absent).
+double number_before(const std::string& out, const std::string& label) {
+  const auto at = out.find(label);
+  const auto from = at == std::string::npos || at == 0 ? std::string::npos : out.rfind(' ', at - 1);
+  return from == std::string::npos ? -1.0 : number_after(out.substr(from, at - from), " ");
+}
+
 // A field of helix_path_client's answer line, "name value".
 double field(const std::string& out, const std::string& name) {
   return number_after(out, name + " ");
@@ -190,6 +197,13 @@ TEST(SmootherService, MoreVehiclesThanItsLimitAreAnsweredNotFatal) {
   EXPECT_NE(late.output().find("plan of lynx-1-64: request 64 of helix_path_client"),
             std::string::npos)
       << late.output();
+  // The late joiner gets 64 plans of 1251 samples (14 MB). Sent as one burst they overflowed its
+  // sockets' receive buffers: 2900-8400 datagrams dropped and repaired by heartbeats; paced by
+  // the durable writer's flow controller, 0-101 (idle to 6 busy loops on 2 cores).
+  const double dropped = number_before(late.output(), " datagrams dropped");
+  EXPECT_GE(dropped, 0.0) << late.output();
+  EXPECT_LT(dropped, 1000.0) << late.output();
+  std::cout << late.output();
 }
 
 // Defects: a rejected request replaced the vehicle's accepted plan for late joiners, and quick

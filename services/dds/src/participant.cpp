@@ -3,8 +3,11 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
+#include <memory>
 #include <mutex>
 #include <set>
+#include <string_view>
 
 #include "helix_dds/errors.hpp"
 
@@ -53,6 +56,11 @@ Participant::Participant(const ParticipantOptions& options)
   if (!options.name.empty()) {
     qos.name(options.name);
   }
+  auto paced = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
+  paced->name = kPacedFlowController;
+  paced->max_bytes_per_period = kPacedBytesPerPeriod;
+  paced->period_ms = kPacedPeriodMs;
+  qos.flow_controllers().push_back(paced);
   if (options.security.enabled()) {
     check_security_files(options.security);
     for (auto& [name, value] : security_properties(options.security)) {
@@ -102,6 +110,11 @@ fdds::DataWriterQos Participant::writer_qos(const std::string& profile) {
   fdds::DataWriterQos qos;
   if (publisher().get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("unknown data-writer QoS profile '" + profile + "' in '" + qos_file_ + "'");
+  }
+  if (qos.publish_mode().kind == fdds::ASYNCHRONOUS_PUBLISH_MODE &&
+      std::string_view(qos.publish_mode().flow_controller_name) ==
+          eprosima::fastdds::rtps::FASTDDS_FLOW_CONTROLLER_DEFAULT) {
+    qos.publish_mode().flow_controller_name = kPacedFlowController;
   }
   return qos;
 }

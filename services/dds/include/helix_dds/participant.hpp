@@ -17,6 +17,15 @@
 
 namespace helix::dds {
 
+// Every participant registers one flow controller, kPacedFlowController, which the writers of
+// ASYNCHRONOUS profiles (helix.durable: plans and libraries) send through: at most
+// kPacedBytesPerPeriod bytes every kPacedPeriodMs ms. Unpaced, a late joiner of 64 durable plans
+// (14 MB) got them as one burst that overflowed its socket's receive buffer (Debian's default
+// 208 KB) and was repaired by heartbeats; paced, the burst fits the buffer.
+inline constexpr const char* kPacedFlowController = "helix.paced";
+inline constexpr int kPacedBytesPerPeriod = 131072;
+inline constexpr int kPacedPeriodMs = 2;
+
 struct ParticipantOptions {
   int domain_id = 0;                                       // 0..232, see environment.hpp
   std::string qos_file;                                    // XML profiles (must exist)
