@@ -97,7 +97,8 @@ class ControllerService {
           schedule_.answered(due.step);
         }
       } else if (controller_ && Clock::now() >= next_tick) {
-        answer(0, now());
+        // Free-running: the step echoed is the one of the state used (0 outside simulation).
+        answer(state_step_, now());
         next_tick +=
             std::chrono::microseconds(static_cast<long>(controller_->config().period * 1e6));
         next_tick = std::max(next_tick, Clock::now() - std::chrono::milliseconds(100));
@@ -144,13 +145,17 @@ class ControllerService {
       return;
     }
     state_ = e;
+    state_step_ = s.sim_step();
     schedule_.on_state(s.sim_step());
   }
 
   void on_clock(const helix::SimClock& c) {
     if (c.schema_version() != helix::SCHEMA_VERSION) return;
     if (c.run_id().to_string() != run_id_) {
-      if (!run_id_.empty()) {
+      // A new run starts its time base again, and so does the first run after commands made on
+      // UTC (a real-time controller started before the sim): UTC is far ahead of sim time, and
+      // the controller refuses an estimate older than its last update.
+      if (!run_id_.empty() || sequence_ > 0) {
         std::cout << "new run '" << c.run_id().to_string() << "': controller reset" << std::endl;
         schedule_.reset();
         build();
@@ -357,6 +362,7 @@ class ControllerService {
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
   bool have_clock_ = false, warned_ = false, engaged_ = true;
+  std::uint64_t state_step_ = 0;                       // SimClock.step of the state held
   bool answered_any_ = false;                          // lock-step: a step was answered in this run
   bool had_command_reader_ = false;                    // a reader of the commands was matched once
   bool run_finished_ = false, clock_running_ = false;  // the last SimClock's run state

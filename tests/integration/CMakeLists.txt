@@ -12,6 +12,8 @@ target_compile_definitions(helix_estimator_probe PRIVATE
   HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data")
 add_executable(helix_controller_probe controller_probe.cpp)
 target_link_libraries(helix_controller_probe PRIVATE helix_dds helix_warnings)
+add_executable(helix_loop_latency_probe loop_latency_probe.cpp)
+target_link_libraries(helix_loop_latency_probe PRIVATE helix_dds helix_warnings)
 
 # The subset of the paper's library the reference mission uses, built once (Ceres + CVODE, about
 # 3 min on one core) with its gains, for the tests that plan or fly on it (fixture subset_library).
@@ -32,7 +34,7 @@ set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
 # Every executable a test starts, by path, in one header (executables.hpp.in).
 set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim helix-replay
   helix-estimator helix-controller helix_dds_probe helix_path_client helix_sim_driver
-  helix_estimator_probe helix_controller_probe)
+  helix_estimator_probe helix_controller_probe helix_loop_latency_probe)
 configure_file(executables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/executables.hpp
   INPUT ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex)
@@ -95,3 +97,6 @@ helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120)
 # wire captured on the loopback (domains 200-206).
 helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)
 target_sources(helix_test_security PRIVATE sample_trajectory.cpp)
+# Several hosts as network namespaces (root; skipped where they cannot be made): the Discovery
+# Server deployment, a plan flown across them, the controller's link cut (domain and subnet 150).
+helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 300)

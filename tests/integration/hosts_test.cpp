@@ -1,0 +1,161 @@
+// helix across hosts, each host a network namespace of its own (test_network.hpp): the
+// discovery server, the library server, the smoother, the simulator, the estimator and the
+// controller each alone in one, the user's tools in a seventh (the ground station), joined only
+// by veth links to a bridge. Deployment (2) of docs/deploy.md: Fast DDS's Discovery Server
+// (`fastdds discovery`), every participant its client through ROS_DISCOVERY_SERVER, and no route
+// for multicast discovery to take instead. A plan is flown in real time across them; then the
+// controller's host is cut off: the simulator, on the vehicle, catches the lost command stream
+// by its 200 ms deadline (not the 5 s participant lease) and holds the last controls; the link
+// restored, `helix control track` resumes tracking from the plan's closest point. Prints the
+// discovery time, the control loop's latency across the namespaces and the cut's detection time.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "executables.hpp"
+#include "process.hpp"
+#include "test_network.hpp"
+
+using helix::test::isolated_dds_env;
+using helix::test::Process;
+using helix::test::TestNetwork;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+using namespace helix::test::executables;
+
+namespace {
+
+double figure(const std::string& out, const std::string& before) {
+  const auto at = out.find(before);
+  if (at == std::string::npos) return -1.0;
+  return std::stod(out.substr(at + before.size()));
+}
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+TEST(Hosts, APlanIsFlownAcrossNamespacesAndACutControllerIsCaughtByTheSim) {
+  constexpr int kDomain = 150;
+  TestNetwork net(kDomain,
+                  {"discovery", "library", "smoother", "sim", "estimator", "controller", "ground"});
+  if (!net.ok()) {
+    GTEST_SKIP() << "cannot make network namespaces here (needs root and `ip netns`): "
+                 << net.error();
+  }
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("helix-hosts-test-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string library = (dir / "trims.helixlib").string();
+  const std::string gains = (dir / "trims.gains.yaml").string();
+  {
+    const std::map<std::string, std::string> files_only;
+    Process build({kHelix, "library", "build", "--definition",
+                   kSource + "/tests/integration/data/trims-only.yaml", "--out", library},
+                  files_only);
+    ASSERT_EQ(build.wait(60s), 0) << build.output();
+    Process design({kHelix, "controller", "gains", "--library", library, "--out", gains},
+                   files_only);
+    ASSERT_EQ(design.wait(60s), 0) << design.output();
+  }
+  auto env = isolated_dds_env(kDomain);
+  env["ROS_DISCOVERY_SERVER"] = net.address("discovery") + ":11811";
+
+  Process discovery(net.in("discovery", {helix::test::program("fastdds"), "discovery", "-i", "0",
+                                         "-l", net.address("discovery"), "-p", "11811"}),
+                    env);
+  ASSERT_TRUE(discovery.wait_for_output("Server is running", 20s)) << discovery.output();
+  const auto start = Clock::now();
+  Process server(net.in("library", {kLibraryServer, "--library", library, "--vehicle",
+                                    kSource + "/libcore/vehicle/data/lynx.yaml"}),
+                 env);
+  Process smoother(net.in("smoother", {kSmoother}), env);
+  Process estimator(net.in("estimator", {kEstimator}), env);
+  Process controller(net.in("controller", {kController, "--gains", gains, "--engage", "tracking"}),
+                     env);
+  ASSERT_TRUE(controller.wait_for_output("using library", 30s))
+      << controller.output() << server.output();
+  const double discovered = seconds_since(start);
+  ASSERT_TRUE(smoother.wait_for_output("using library", 30s)) << smoother.output();
+
+  // 800 m north at 20 m/s, 50 m up: one level_20 trim, 40 s of flight.
+  Process client(
+      net.in("ground", {kPathClient, "--request-id", "5", "--waypoints", "0,0,-50;800,0,-50",
+                        "--speeds", "20", "--initial-speed", "20", "--final-speed", "20"}),
+      env);
+  ASSERT_EQ(client.wait(30s), 0) << client.output();
+  ASSERT_NE(client.output().find("status ACCEPTED"), std::string::npos) << client.output();
+  ASSERT_TRUE(controller.wait_for_output("plan 5:", 10s)) << controller.output();
+  Process probe(net.in("ground", {kControllerProbe, "lynx-1", "150"}), env);
+  Process latency(net.in("sim", {kLoopLatencyProbe, "lynx-1", "8"}), env);
+  ASSERT_TRUE(probe.wait_for_output("probe ready", 10s)) << probe.output();
+  ASSERT_TRUE(latency.wait_for_output("latency probe ready", 10s)) << latency.output();
+  Process sim(net.in("sim", {kSim, "--speed", "20", "--altitude", "50", "--duration", "120",
+                             "--run-id", "hosts-test"}),
+              env);
+  ASSERT_TRUE(probe.wait_for_output("tracking from goal sample", 30s))
+      << probe.output() << "\n--- controller\n"
+      << controller.output() << "\n--- sim\n"
+      << sim.output() << "\n--- estimator\n"
+      << estimator.output() << "\n--- latency\n"
+      << latency.output();
+  EXPECT_EQ(latency.wait(30s), 0) << latency.output();
+
+  // The controller's host cut off after about 10 s of flight (8 s of the latency probe, 2 more):
+  // the sim's command stream goes silent.
+  std::this_thread::sleep_for(2s);
+  const std::size_t sim_said = sim.output().size();
+  ASSERT_TRUE(net.cut("controller")) << net.error();
+  const auto cut = Clock::now();
+  ASSERT_TRUE(sim.wait_for_output("command stream lost", 10s, sim_said)) << sim.output();
+  const double noticed = seconds_since(cut);
+  const double silent = figure(sim.output().substr(sim_said), "no ActuatorCommand for ");
+  std::this_thread::sleep_for(2s);
+  ASSERT_TRUE(net.restore("controller")) << net.error();
+  ASSERT_TRUE(controller.wait_for_output("FAILSAFE", 10s)) << controller.output();
+  Process track(net.in("ground", {kHelix, "control", "track", "--vehicle-id", "lynx-1"}), env);
+  EXPECT_EQ(track.wait(30s), 0) << track.output() << controller.output();
+  EXPECT_TRUE(probe.wait_for_output("trajectory complete", 90s))
+      << probe.output() << "\n--- controller\n"
+      << controller.output() << "\n--- sim\n"
+      << sim.output();
+
+  const std::string out = probe.output();
+  // The last period of tracking (after the cut) starts from the plan's closest point, not its
+  // start, and comes within 3 m of the plan for good.
+  const auto from = out.rfind("tracking from goal sample ");
+  ASSERT_NE(from, std::string::npos) << out;
+  EXPECT_GT(figure(out.substr(from), "(goal t "), 10.0) << out;
+  const auto steps = out.rfind("tracking steps ");
+  ASSERT_NE(steps, std::string::npos) << out;
+  EXPECT_LT(figure(out.substr(steps), "at the start, max "), 5.0) << out;
+  const double settle_steps = figure(out.substr(steps), " m from ");
+  EXPECT_GE(settle_steps, 0.0) << out;
+  EXPECT_LT(settle_steps, 1000.0) << out;  // 20 s of the plan's remaining 28
+  // The deadline, not the lease: the sim says so at its first step after 200 ms of silence.
+  EXPECT_GE(silent, 0.2) << sim.output();
+  EXPECT_LT(silent, 0.5) << sim.output();
+  std::printf(
+      "discovery: the controller held the library %.2f s after the services started\n"
+      "estimate -> command across namespaces: %s"
+      "cut of the controller's link: the sim said \"no ActuatorCommand for %.2f s\" "
+      "%.2f s after the cut\n%s",
+      discovered, latency.output().substr(latency.output().find("latency p50")).c_str(), silent,
+      noticed, out.c_str());
+
+  probe.terminate();
+  sim.terminate();
+  controller.terminate();
+  EXPECT_EQ(sim.wait(20s), 0) << sim.output();
+  EXPECT_EQ(controller.wait(20s), 0) << controller.output();
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
