@@ -70,3 +70,10 @@ add_subdirectory(services)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# What a host's services read besides their binaries (docs/deploy.md): the QoS profiles, the
+# vehicle data, the sim and estimator configurations, the deployment files and systemd units.
+install(FILES deploy/qos/helix-qos.xml libcore/vehicle/data/lynx.yaml libcore/vehicle/data/uh60a.yaml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/helix)
+install(DIRECTORY deploy/sim deploy/estimator deploy/hosts deploy/systemd
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/helix)

@@ -98,5 +98,6 @@ helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120)
 helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)
 target_sources(helix_test_security PRIVATE sample_trajectory.cpp)
 # Several hosts as network namespaces (root; skipped where they cannot be made): the Discovery
-# Server deployment, a plan flown across them, the controller's link cut (domain and subnet 150).
+# Server deployment, a plan flown across them, the controller's link cut (domain and subnet 150);
+# each of the three deployments of docs/deploy.md joining two namespaces (151-153).
 helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 300)

@@ -1,7 +1,8 @@
 // A private test network standing for several hosts: one network namespace per role, each with
 // its own loopback and one veth link to a Linux bridge in the test's namespace, addresses
 // 10.77.SUBNET.(i+1)/24 in the order of the roles. The roles reach each other only over those
-// links (helix.participant is UDPv4 only: no shared memory). Needs root (CI runs as root); made
+// links (helix.participant is UDPv4 only: no shared memory), by unicast, and by multicast when
+// asked. Needs root (CI runs as root); made
 // in the constructor, removed in the destructor, and any leftover of the same names (a run
 // killed before its destructor) removed first.
 #pragma once
@@ -34,7 +35,9 @@ inline std::string program(const std::string& name) {
 
 class TestNetwork {
  public:
-  TestNetwork(int subnet, std::vector<std::string> roles)
+  // `multicast`: a route for multicast by the link (simple discovery works, as on a LAN); without
+  // it only unicast leaves a namespace (discovery must be by server or by static peers).
+  TestNetwork(int subnet, std::vector<std::string> roles, bool multicast)
       : subnet_(subnet), roles_(std::move(roles)) {
     remove();
     ok_ = run({"ip", "link", "add", bridge(), "type", "bridge"}) &&
@@ -49,8 +52,7 @@ class TestNetwork {
             run({"ip", "-n", ns, "addr", "add", address(roles_[i]) + "/24", "dev", "eth0"}) &&
             run({"ip", "-n", ns, "link", "set", "eth0", "up"}) &&
             run({"ip", "-n", ns, "link", "set", "lo", "up"}) &&
-            // Multicast (simple discovery) leaves by the one link, as on a LAN.
-            run({"ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0"});
+            (!multicast || run({"ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0"}));
     }
   }
   ~TestNetwork() { remove(); }

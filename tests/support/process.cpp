@@ -119,7 +119,8 @@ std::map<std::string, std::string> isolated_dds_env(int domain_id) {
           {"SKIP_DEFAULT_XML_FILE", "1"},
           {"ROS_DISCOVERY_SERVER", ""},
           {"FASTRTPS_DEFAULT_PROFILES_FILE", ""},
-          {"HELIX_SECURITY_DIR", ""}};
+          {"HELIX_SECURITY_DIR", ""},
+          {"HELIX_PARTICIPANT_PROFILE", ""}};
 }
 
 void adopt_env(const std::map<std::string, std::string>& env) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "helix_dds/errors.hpp"
+#include "helix_dds/qos_profiles.hpp"
 
 #ifndef HELIX_DEFAULT_QOS_FILE
 #error "HELIX_DEFAULT_QOS_FILE must be defined by the build"
@@ -38,6 +39,16 @@ int resolve_domain_id(std::optional<int> cli) {
     return parse_domain_id(env, "HELIX_DOMAIN_ID");
   }
   return 0;
+}
+
+std::string resolve_participant_profile(const std::string& cli) {
+  if (cli != kParticipantProfile) {
+    return cli;
+  }
+  if (const char* env = std::getenv("HELIX_PARTICIPANT_PROFILE"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return cli;
 }
 
 std::string resolve_qos_file(const std::string& cli) {

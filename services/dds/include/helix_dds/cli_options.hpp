@@ -25,7 +25,8 @@ inline void add_dds_options(CLI::App& app, DdsCliOptions& options) {
   app.add_option("--qos-file", options.qos_file,
                  "Fast DDS XML QoS profiles (default: $HELIX_QOS_FILE, else the shipped file)");
   app.add_option("--participant-profile", options.participant_profile,
-                 "Participant profile name in the QoS file");
+                 "Participant profile name in the QoS files (default: $HELIX_PARTICIPANT_PROFILE, "
+                 "else helix.participant)");
   app.add_option("--security", options.security_dir,
                  "DDS-Security folder from deploy/security/make-security.sh (default: "
                  "$HELIX_SECURITY_DIR, else none)");
@@ -62,7 +63,7 @@ inline ParticipantOptions participant_options(const DdsCliOptions& options,
   ParticipantOptions p;
   p.domain_id = resolve_domain_id(options.domain);
   p.qos_file = resolve_qos_file(options.qos_file);
-  p.profile = options.participant_profile;
+  p.profile = resolve_participant_profile(options.participant_profile);
   p.name = participant_name;
   p.security.dir = resolve_security_dir(options.security_dir);
   p.security.identity = options.identity.empty() ? identity_of(participant_name) : options.identity;

@@ -21,6 +21,10 @@ int resolve_domain_id(std::optional<int> cli);
 // shipped in deploy/qos (installed or source tree).
 std::string resolve_qos_file(const std::string& cli);
 
+// The participant profile: `cli` when it is not the default (helix.participant), else
+// $HELIX_PARTICIPANT_PROFILE when set (a host's environment file, docs/deploy.md), else `cli`.
+std::string resolve_participant_profile(const std::string& cli);
+
 // Fast DDS 2.9 delivers samples between participants of one process directly (intraprocess), and
 // its liveliness protocol can then deadlock two of them: each WLP holds its own lock while it
 // delivers to the other's (seen 1 run in 3 of a test holding three participants, stacks in
