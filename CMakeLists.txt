@@ -75,5 +75,5 @@ endif()
 # vehicle data, the sim and estimator configurations, the deployment files and systemd units.
 install(FILES deploy/qos/helix-qos.xml libcore/vehicle/data/lynx.yaml libcore/vehicle/data/uh60a.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/helix)
-install(DIRECTORY deploy/sim deploy/estimator deploy/hosts deploy/systemd
+install(DIRECTORY deploy/sim deploy/estimator deploy/missions deploy/hosts deploy/systemd
   DESTINATION ${CMAKE_INSTALL_DATADIR}/helix)
