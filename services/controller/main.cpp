@@ -6,7 +6,8 @@
 // vehicle it commands is gone).
 // Lock-step (a SimClock with lock_step): step k answered exactly once, with the state of step k,
 // or after --lockstep-wait without it (then the stale state trips the failsafe and the simulator
-// keeps stepping); free-running: one command per control period (50 Hz).
+// keeps stepping); free-running: each new state answered as it arrives (at most twice a control
+// period), and a command every 1.5 periods without one.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
@@ -82,7 +83,6 @@ class ControllerService {
               << participant_.domain_id() << ": gains of library '" << gains_.library_id
               << "' revision " << gains_.library_revision << ", state from " << o_.state_source
               << std::endl;
-    auto next_tick = Clock::now();
     while (!hd::wait_for_shutdown(std::chrono::milliseconds(0))) {
       poll(std::chrono::milliseconds(1));
       if (o_.lock_step) {
@@ -96,12 +96,20 @@ class ControllerService {
           answer(due.step, due.time);
           schedule_.answered(due.step);
         }
-      } else if (controller_ && Clock::now() >= next_tick) {
-        // Free-running: the step echoed is the one of the state used (0 outside simulation).
-        answer(state_step_, now());
-        next_tick +=
+      } else if (controller_) {
+        // Free-running: a new state is answered as it arrives (at most twice a control period),
+        // so the command does not wait for a tick of its own; without one for 1.5 periods the
+        // tick answers anyway, so a stale estimate still trips the failsafe and the vehicle
+        // still hears from its controller. The step echoed is the state's (0 outside simulation).
+        const auto wall_now = Clock::now();
+        const auto period =
             std::chrono::microseconds(static_cast<long>(controller_->config().period * 1e6));
-        next_tick = std::max(next_tick, Clock::now() - std::chrono::milliseconds(100));
+        if ((fresh_state_ && wall_now >= last_answer_ + period / 2) ||
+            wall_now >= last_answer_ + period * 3 / 2) {
+          answer(state_step_, now());
+          fresh_state_ = false;
+          last_answer_ = wall_now;
+        }
       }
       report();
     }
@@ -146,6 +154,7 @@ class ControllerService {
     }
     state_ = e;
     state_step_ = s.sim_step();
+    fresh_state_ = true;
     schedule_.on_state(s.sim_step());
   }
 
@@ -362,7 +371,9 @@ class ControllerService {
   helix::TrackingStatus status_;
   std::string library_error_, plan_error_, request_error_, run_id_;
   bool have_clock_ = false, warned_ = false, engaged_ = true;
-  std::uint64_t state_step_ = 0;                       // SimClock.step of the state held
+  std::uint64_t state_step_ = 0;  // SimClock.step of the state held
+  bool fresh_state_ = false;      // a state arrived since the last answer (free-running)
+  Clock::time_point last_answer_{};
   bool answered_any_ = false;                          // lock-step: a step was answered in this run
   bool had_command_reader_ = false;                    // a reader of the commands was matched once
   bool run_finished_ = false, clock_running_ = false;  // the last SimClock's run state
