@@ -43,10 +43,15 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/executables.hpp
 # and helix_unit_tests, not the benchmarks).
 add_custom_target(helix_integration_tests)
 
-# helix_integration_test(TARGET SOURCE TIMEOUT seconds [SLOW] [LIBRARIES ...]): a GoogleTest
-# executable whose tests start the project's executables; SLOW ones need the subset library.
+# helix_integration_test(TARGET SOURCE TIMEOUT seconds [SLOW] [SERIAL] [LIBRARIES ...]): a
+# GoogleTest executable whose tests start the project's executables; SLOW ones need the subset
+# library, SERIAL ones run with no other test beside them.
 function(helix_integration_test target source)
-  cmake_parse_arguments(ARG "SLOW" "TIMEOUT" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "SLOW;SERIAL" "TIMEOUT" "LIBRARIES" ${ARGN})
+  set(serial "")
+  if(ARG_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE helix_test_support ${ARG_LIBRARIES} GTest::gtest_main
     helix_warnings)
@@ -66,7 +71,7 @@ function(helix_integration_test target source)
       FIXTURES_REQUIRED subset_library LABELS slow)
   else()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${ARG_TIMEOUT}
-      LABELS integration)
+      LABELS integration ${serial})
   endif()
 endfunction()
 
@@ -100,4 +105,9 @@ target_sources(helix_test_security PRIVATE sample_trajectory.cpp)
 # Several hosts as network namespaces (root; skipped where they cannot be made): the Discovery
 # Server deployment, a plan flown across them, the controller's link cut (domain and subnet 150);
 # each of the three deployments of docs/deploy.md joining two namespaces (151-153).
-helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 300)
+# The flight is in real time, so these run alone (SERIAL): a loaded machine delayed an estimate
+# past the controller's 40 ms staleness limit (seen once in the suite beside clang-tidy:
+# FAILSAFE). The sanitized pass leaves the flight out (deploy/test.sh): its services are the ones
+# the other tests run, and ASan's pace on a loaded machine is not real time.
+helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 300 SERIAL)
+

@@ -71,6 +71,22 @@ class TestNetwork {
     argv.insert(argv.begin(), {program("ip"), "netns", "exec", name(index(role))});
     return argv;
   }
+  // The role's host drops `fraction` of the packets it sends to `peer`'s, at random
+  // (iptables-legacy's statistic match: the kernel here has no netem).
+  bool lose(const std::string& role, const std::string& peer, double fraction) {
+    const std::string iptables = program("iptables-legacy");
+    if (iptables.empty()) {
+      error_ = "no `iptables-legacy` program (Debian package iptables)";
+      return false;
+    }
+    Process p({program("ip"), "netns", "exec", name(index(role)), iptables, "-A", "OUTPUT", "-d",
+               address(peer), "-m", "statistic", "--mode", "random", "--probability",
+               std::to_string(fraction), "-j", "DROP"},
+              {});
+    if (p.wait(std::chrono::seconds(10)) == 0) return true;
+    error_ = "iptables-legacy in " + name(index(role)) + ": " + p.output();
+    return false;
+  }
   // The role's link down (its host cut off the network) or up again.
   bool cut(const std::string& role) {
     return run({"ip", "-n", name(index(role)), "link", "set", "eth0", "down"});
