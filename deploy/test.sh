@@ -59,11 +59,12 @@ sanitize() {
   # Debian's libfastrtps 2.9.1 deletes its StatisticsReaderImpl through a base of another size
   # (new-delete-type-mismatch in RTPSReader::~RTPSReader, every DataReader destroyed): not ours,
   # so that one check is off where Fast DDS readers are destroyed, the integration tests.
-  # The real-time flight across namespaces (SevenHosts) runs in the plain suite only: ASan's pace
-  # on a loaded machine is not real time, and its services are the ones the other tests run.
+  # The namespace tests (Hosts, SevenHosts) run in the plain suite only: the real-time flight's
+  # pace under ASan on a loaded machine is not real time, and their services are the ones the
+  # other tests run.
   shm_clean
   ASAN_OPTIONS="$asan_options:new_delete_type_mismatch=0" ctest --test-dir "$SANITIZED" \
-    --output-on-failure -j"$(nproc)" --timeout 600 -L integration -LE slow -E 'SevenHosts\.' || status=$?
+    --output-on-failure -j"$(nproc)" --timeout 600 -L integration -LE slow -E '^(Seven)?Hosts\.' || status=$?
   shm_clean
   return "$status"
 }

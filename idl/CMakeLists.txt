@@ -35,3 +35,24 @@ add_library(helix_idl STATIC ${HELIX_IDL_SOURCES})
 target_include_directories(helix_idl SYSTEM PUBLIC ${HELIX_IDL_OUT})
 target_link_libraries(helix_idl PUBLIC fastrtps fastcdr)
 set_target_properties(helix_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# PX4's types (idl/px4, module px4_msgs: PX4's contract, not helix's) in a library of their own,
+# for helix-px4-bridge and its tests; helix's topic catalog and recorder do not see them.
+set(HELIX_PX4_IDL ${CMAKE_CURRENT_SOURCE_DIR}/px4/px4_msgs.idl)
+set(HELIX_PX4_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/px4)
+file(MAKE_DIRECTORY ${HELIX_PX4_IDL_OUT})
+set(HELIX_PX4_IDL_OUTPUTS ${HELIX_PX4_IDL_OUT}/px4_msgs.cxx ${HELIX_PX4_IDL_OUT}/px4_msgs.h
+  ${HELIX_PX4_IDL_OUT}/px4_msgsPubSubTypes.cxx ${HELIX_PX4_IDL_OUT}/px4_msgsPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${HELIX_PX4_IDL_OUTPUTS}
+  COMMAND ${FASTDDSGEN} -replace -cs -d ${HELIX_PX4_IDL_OUT} ${HELIX_PX4_IDL}
+  DEPENDS ${HELIX_PX4_IDL}
+  COMMENT "fastddsgen idl/px4/px4_msgs.idl"
+  VERBATIM)
+add_custom_target(helix_px4_idl_generated DEPENDS ${HELIX_PX4_IDL_OUTPUTS})
+add_dependencies(helix_idl_generated helix_px4_idl_generated)
+add_library(helix_px4_idl STATIC ${HELIX_PX4_IDL_OUT}/px4_msgs.cxx
+  ${HELIX_PX4_IDL_OUT}/px4_msgsPubSubTypes.cxx)
+target_include_directories(helix_px4_idl SYSTEM PUBLIC ${HELIX_PX4_IDL_OUT})
+target_link_libraries(helix_px4_idl PUBLIC fastrtps fastcdr)
+set_target_properties(helix_px4_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -102,12 +102,13 @@ helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120)
 # wire captured on the loopback (domains 200-206).
 helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)
 target_sources(helix_test_security PRIVATE sample_trajectory.cpp)
-# Several hosts as network namespaces (root; skipped where they cannot be made): the Discovery
-# Server deployment, a plan flown across them, the controller's link cut (domain and subnet 150);
-# each of the three deployments of docs/deploy.md joining two namespaces (151-153).
-# The flight is in real time, so these run alone (SERIAL): a loaded machine delayed an estimate
-# past the controller's 40 ms staleness limit (seen once in the suite beside clang-tidy:
-# FAILSAFE). The sanitized pass leaves the flight out (deploy/test.sh): its services are the ones
-# the other tests run, and ASan's pace on a loaded machine is not real time.
-helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 300 SERIAL)
+# Several hosts as network namespaces (root; skipped where they cannot be made): each of the
+# three deployments of docs/deploy.md joining two namespaces (domains and subnets 151-153).
+helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 120)
+# The whole system as seven namespaces on the Discovery Server, a plan flown across them in real
+# time and the controller's link cut (150). Real time, so it runs alone (SERIAL): a loaded
+# machine delayed an estimate past the controller's 40 ms staleness limit (seen once in the suite
+# beside clang-tidy: FAILSAFE). The sanitized pass leaves the namespace tests out
+# (deploy/test.sh): their services are the ones the other tests run.
+helix_integration_test(helix_test_hosts_flight hosts_flight_test.cpp TIMEOUT 300 SERIAL)
 

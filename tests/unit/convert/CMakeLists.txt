@@ -16,3 +16,9 @@ target_link_libraries(helix_test_convert PRIVATE helix_plan_convert helix_vehicl
 target_compile_definitions(helix_test_convert PRIVATE
   HELIX_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/deploy/missions")
 gtest_discover_tests(helix_test_convert TEST_PREFIX "convert." DISCOVERY_TIMEOUT 60)
+
+# PX4's types on the wire: every field at the byte offset PX4's serializer writes it at.
+add_executable(helix_test_px4_msgs px4_msgs_layout_test.cpp)
+target_link_libraries(helix_test_px4_msgs PRIVATE helix_px4_idl helix_dds GTest::gtest_main
+  helix_warnings)
+gtest_discover_tests(helix_test_px4_msgs TEST_PREFIX "convert." DISCOVERY_TIMEOUT 60)
