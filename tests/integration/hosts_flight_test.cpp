@@ -94,7 +94,9 @@ class SevenHosts : public ::testing::Test {
     }
     env_ = isolated_dds_env(subnet);
     env_["ROS_DISCOVERY_SERVER"] = net_->address("discovery") + ":11811";
-    discovery_ = start("discovery", {helix::test::program("fastdds"), "discovery", "-i", "0", "-l",
+    // The server itself, not the `fastdds discovery` wrapper: killing the wrapper left its
+    // fast-discovery-server child running.
+    discovery_ = start("discovery", {helix::test::program("fast-discovery-server"), "-i", "0", "-l",
                                      net_->address("discovery"), "-p", "11811"});
     ASSERT_TRUE(discovery_->wait_for_output("Server is running", 20s)) << discovery_->output();
     const auto started = Clock::now();

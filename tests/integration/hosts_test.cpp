@@ -82,7 +82,8 @@ TEST(Hosts, DeploymentTwoDiscoveryServer) {
   SKIP_WITHOUT(net);
   auto env = isolated_dds_env(152);
   env["ROS_DISCOVERY_SERVER"] = net.address("discovery") + ":11811";
-  Process discovery(net.in("discovery", {helix::test::program("fastdds"), "discovery", "-i", "0",
+  // The server itself, not the `fastdds discovery` wrapper (its child outlives the wrapper).
+  Process discovery(net.in("discovery", {helix::test::program("fast-discovery-server"), "-i", "0",
                                          "-l", net.address("discovery"), "-p", "11811"}),
                     env);
   ASSERT_TRUE(discovery.wait_for_output("Server is running", 20s)) << discovery.output();

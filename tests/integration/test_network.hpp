@@ -7,11 +7,15 @@
 // killed before its destructor) removed first.
 #pragma once
 
+#include <signal.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -129,6 +133,14 @@ class TestNetwork {
   void remove() {
     if (program("ip").empty()) return;
     for (std::size_t i = 0; i < roles_.size(); ++i) {
+      // Whatever still runs inside (a child its parent left behind) goes first: a namespace
+      // with a process in it outlives `ip netns del`.
+      Process pids(ip({"ip", "netns", "pids", name(i)}), {});
+      pids.wait(std::chrono::seconds(10));
+      std::istringstream listed(pids.output());
+      for (long pid = 0; listed >> pid;) {
+        if (pid > 1) ::kill(static_cast<pid_t>(pid), SIGKILL);
+      }
       Process(ip({"ip", "netns", "del", name(i)}), {}).wait(std::chrono::seconds(10));
       Process(ip({"ip", "link", "del", veth(i)}), {}).wait(std::chrono::seconds(10));
     }
