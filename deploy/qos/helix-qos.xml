@@ -311,5 +311,29 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- PX4's topics through its uXRCE-DDS agent (helix-px4-bridge; PX4 v1.15
+         uxrce_dds_client/utilities.hpp): PX4 writes rt/fmu/out/* BEST_EFFORT, TRANSIENT_LOCAL,
+         KEEP_LAST 1 and reads rt/fmu/in/* BEST_EFFORT, VOLATILE. A RELIABLE reader of PX4 would
+         never match; the newest sample is all that matters either way. -->
+    <data_reader profile_name="px4.out.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <data_writer profile_name="px4.in.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
   </profiles>
 </dds>

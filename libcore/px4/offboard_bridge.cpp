@@ -14,8 +14,7 @@ void say(std::array<char, N>& out, const char* format, double a = 0.0, double b 
   std::snprintf(out.data(), out.size(), format, a, b);
 }
 
-std::array<float, 3> lerp(const std::array<float, 3>& a, const std::array<float, 3>& b,
-                          float nu) {
+std::array<float, 3> lerp(const std::array<float, 3>& a, const std::array<float, 3>& b, float nu) {
   return {a[0] + nu * (b[0] - a[0]), a[1] + nu * (b[1] - a[1]), a[2] + nu * (b[2] - a[2])};
 }
 
@@ -173,8 +172,9 @@ const BridgeOutput& OffboardBridge::update(double t) {
       control::closest_point(samples_, estimate_.r_ned, hint_, config_.closest_point_steps);
   hint_ = out_.closest.index;
   if (out_.closest.at_end) {
-    halt(BridgeState::kPlanEnded, "the plan's end reached: proof of life stopped, PX4's "
-                                  "offboard-loss failsafe (COM_OF_LOSS_T) takes over");
+    halt(BridgeState::kPlanEnded,
+         "the plan's end reached: proof of life stopped, PX4's "
+         "offboard-loss failsafe (COM_OF_LOSS_T) takes over");
     return out_;
   }
   if (t >= next_setpoint_) {

@@ -28,12 +28,12 @@ namespace helix::px4 {
 
 // VehicleCommand's commands and parameters the bridge uses (PX4 v1.15 VehicleCommand.msg,
 // commander's px4_custom_mode.h).
-inline constexpr std::uint32_t kCommandDoSetMode = 176;   // param1 1 (custom), param2 main mode
-inline constexpr std::uint32_t kCommandArmDisarm = 400;   // param1 1 arm, 0 disarm
-inline constexpr float kCustomModeEnabled = 1.0F;         // VEHICLE_MODE_FLAG_CUSTOM_MODE_ENABLED
-inline constexpr float kCustomMainModeOffboard = 6.0F;    // PX4_CUSTOM_MAIN_MODE_OFFBOARD
-inline constexpr std::uint8_t kNavStateOffboard = 14;     // VehicleStatus NAVIGATION_STATE_OFFBOARD
-inline constexpr std::uint8_t kArmingStateArmed = 2;      // VehicleStatus ARMING_STATE_ARMED
+inline constexpr std::uint32_t kCommandDoSetMode = 176;  // param1 1 (custom), param2 main mode
+inline constexpr std::uint32_t kCommandArmDisarm = 400;  // param1 1 arm, 0 disarm
+inline constexpr float kCustomModeEnabled = 1.0F;        // VEHICLE_MODE_FLAG_CUSTOM_MODE_ENABLED
+inline constexpr float kCustomMainModeOffboard = 6.0F;   // PX4_CUSTOM_MAIN_MODE_OFFBOARD
+inline constexpr std::uint8_t kNavStateOffboard = 14;    // VehicleStatus NAVIGATION_STATE_OFFBOARD
+inline constexpr std::uint8_t kArmingStateArmed = 2;     // VehicleStatus ARMING_STATE_ARMED
 
 struct BridgeConfig {
   std::size_t max_samples = 65536;    // plan capacity (a 20 min plan at 50 Hz)

@@ -1,6 +1,8 @@
 #include "plan_convert.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -207,6 +209,31 @@ helix::PlannedTrajectory plan_to_idl(const helix::PathRequest& r, const smoother
   return out;
 }
 
+std::vector<smoother::GoalSample> goal_samples_from_idl(const helix::PlannedTrajectory& plan) {
+  if (plan.schema_version() != helix::SCHEMA_VERSION) {
+    throw std::invalid_argument("planned trajectory: schema_version " +
+                                std::to_string(plan.schema_version()) + ", expected " +
+                                std::to_string(helix::SCHEMA_VERSION));
+  }
+  std::vector<smoother::GoalSample> samples;
+  samples.reserve(plan.samples().size());
+  for (const helix::GoalSample& g : plan.samples()) {
+    smoother::GoalSample s;
+    s.t = g.t();
+    s.r_ned = from_idl(g.r_ned());
+    s.v_ned = from_idl(g.v_ned());
+    s.v_body = from_idl(g.v_body());
+    s.omega_body = from_idl(g.omega_body());
+    s.attitude = from_idl(g.attitude());
+    s.controls = from_idl(g.controls());
+    s.load_factor = g.load_factor();
+    s.primitive = static_cast<int>(
+        std::min<std::uint32_t>(g.primitive_index(), std::numeric_limits<int>::max()));
+    samples.push_back(s);
+  }
+  return samples;
+}
+
 TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
                             const library::MotionLibrary& library) {
   const auto bad = [](const std::string& what) {
@@ -249,25 +276,13 @@ TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
     q.waypoint = static_cast<int>(p.waypoint_index());
     out.primitives.push_back(q);
   }
-  out.samples.reserve(plan.samples().size());
-  for (std::size_t i = 0; i < plan.samples().size(); ++i) {
-    const helix::GoalSample& g = plan.samples()[i];
-    if (g.primitive_index() >= out.primitives.size()) {
+  out.samples = goal_samples_from_idl(plan);
+  for (std::size_t i = 0; i < out.samples.size(); ++i) {
+    if (static_cast<std::size_t>(out.samples[i].primitive) >= out.primitives.size()) {
       bad("samples[" + std::to_string(i) + "]: primitive_index " +
-          std::to_string(g.primitive_index()) + " beyond the " +
+          std::to_string(plan.samples()[i].primitive_index()) + " beyond the " +
           std::to_string(out.primitives.size()) + " primitives");
     }
-    smoother::GoalSample s;
-    s.t = g.t();
-    s.r_ned = from_idl(g.r_ned());
-    s.v_ned = from_idl(g.v_ned());
-    s.v_body = from_idl(g.v_body());
-    s.omega_body = from_idl(g.omega_body());
-    s.attitude = from_idl(g.attitude());
-    s.controls = from_idl(g.controls());
-    s.load_factor = g.load_factor();
-    s.primitive = static_cast<int>(g.primitive_index());
-    out.samples.push_back(s);
   }
   return out;
 }

@@ -39,4 +39,8 @@ struct TrackablePlan {
 TrackablePlan plan_from_idl(const helix::PlannedTrajectory& plan,
                             const library::MotionLibrary& library);
 
+// The goal samples of a plan alone, which is what a bridge to an autopilot flies (the autopilot
+// closes its own loops). Throws std::invalid_argument when the plan is of another schema.
+std::vector<smoother::GoalSample> goal_samples_from_idl(const helix::PlannedTrajectory& plan);
+
 }  // namespace helix::convert

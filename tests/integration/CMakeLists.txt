@@ -32,7 +32,7 @@ set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
   FIXTURES_REQUIRED subset_library TIMEOUT 300 LABELS "integration;slow")
 
 # Every executable a test starts, by path, in one header (executables.hpp.in).
-set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim helix-replay
+set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim helix-replay helix-px4-bridge
   helix-estimator helix-controller helix_dds_probe helix_path_client helix_sim_driver
   helix_estimator_probe helix_controller_probe helix_loop_latency_probe)
 configure_file(executables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex @ONLY)
@@ -112,3 +112,7 @@ helix_integration_test(helix_test_hosts hosts_test.cpp TIMEOUT 120)
 # (deploy/test.sh): their services are the ones the other tests run.
 helix_integration_test(helix_test_hosts_flight hosts_flight_test.cpp TIMEOUT 300 SERIAL)
 
+# helix-px4-bridge against a test playing PX4 v1.15's uXRCE-DDS side: PX4's topic names, type
+# names and QoS, written in the test (domains 215-218).
+helix_integration_test(helix_test_px4_bridge px4_bridge_test.cpp TIMEOUT 120
+  LIBRARIES helix_dds helix_px4_idl)
