@@ -1,5 +1,5 @@
 // The flight log helix-sim --record writes and helix-replay plays: CSV, one row per step, the
-// header kFlightLogHeader (docs/sim-service.md); SI, radians, NED.
+// header kFlightLogHeader (docs/vehicle-contract.md); SI, radians, NED.
 #pragma once
 
 #include <cstdint>

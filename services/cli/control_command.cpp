@@ -83,7 +83,11 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
   if (!(o.timeout > 0.0) || o.timeout > 3600.0) throw CliError("--timeout must be in (0, 3600] s");
   convert::check_bounded(o.vehicle_id, "--vehicle-id");
   const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0));
-  const std::string service = "helix-controller/" + o.vehicle_id;
+  // What flies the vehicle: helix-controller, or helix-px4-bridge for a PX4 vehicle.
+  const auto flies_it = [&o](const std::string& service) {
+    return service == "helix-controller/" + o.vehicle_id ||
+           service == "helix-px4-bridge/" + o.vehicle_id;
+  };
   hd::Participant participant(hd::participant_options(o.dds, "helix-cli/control"));
   hd::Writer<helix::ControlModeRequestPubSubType> writer(participant,
                                                          helix::TOPIC_CONTROL_MODE_REQUEST);
@@ -93,7 +97,7 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
   // The controller is the only writer of tracking status: wait for it too (another reader of
   // mode requests, e.g. a recorder, may be the one matched first).
   if (!writer.wait_for_matched(1, timeout) || !status_reader.wait_for_matched(1, timeout)) {
-    throw CliError("no helix-controller listening on domain " +
+    throw CliError("no helix-controller (or helix-px4-bridge) listening on domain " +
                    std::to_string(participant.domain_id()) + " within " +
                    std::to_string(o.timeout) + " s");
   }
@@ -114,7 +118,7 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
   helix::TrackingStatus status;
   while (Clock::now() < deadline) {
     while (health_reader.take(health)) {
-      if (health.service().to_string() == service) health_reason = health.last_error();
+      if (flies_it(health.service().to_string())) health_reason = health.last_error();
     }
     if (!status_reader.take(status, std::chrono::milliseconds(20)) ||
         status.vehicle_id().to_string() != o.vehicle_id ||
@@ -138,7 +142,7 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
     const auto reason_deadline = std::min(deadline, Clock::now() + std::chrono::seconds(2));
     while (health_reason.rfind(tag, 0) != 0 && Clock::now() < reason_deadline) {
       if (health_reader.take(health, std::chrono::milliseconds(50)) &&
-          health.service().to_string() == service) {
+          flies_it(health.service().to_string())) {
         health_reason = health.last_error();
       }
     }

@@ -1,5 +1,5 @@
 // helix-estimator: the state estimator of section IV-B on the vehicle contract (docs/estimator.md,
-// docs/sim-service.md): takes one vehicle's IMU, GNSS, heading and air-data topics, runs
+// docs/vehicle-contract.md): takes one vehicle's IMU, GNSS, heading and air-data topics, runs
 // libcore's Estimator, publishes helix/state_estimate and its health. Lock-step (a SimClock with
 // lock_step): the estimate of sim step k as soon as the samples of step k are in (IMU sample k
 // fused), or after a short grace if it does not come, so the loop never stalls; real time: one

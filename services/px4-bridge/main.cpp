@@ -262,7 +262,7 @@ class Px4Bridge {
       state = helix::HEALTH_STATE_DEGRADED;
       reason = !request_error_.empty() ? request_error_ : plan_error_;
     }
-    if (o_.shadow) reason = "shadow: " + reason;
+    if (o_.shadow) reason += reason.empty() ? "shadow: nothing sent to PX4" : " (shadow)";
     if (health_.update(state, reason)) {
       std::cout << "health " << static_cast<int>(state) << ": " << reason << std::endl;
     }

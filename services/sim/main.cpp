@@ -1,4 +1,4 @@
-// helix-sim: the simulated helicopter on the vehicle contract (docs/sim-service.md): libcore's
+// helix-sim: the simulated helicopter on the vehicle contract (docs/vehicle-contract.md): libcore's
 // Simulator stepped in real time (zero-order hold) or in lock-step with the ActuatorCommand loop,
 // publishing truth, sensor samples, the clock and its health.
 #include <chrono>

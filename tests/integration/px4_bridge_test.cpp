@@ -6,8 +6,9 @@
 // publishes a straight plan (north at 10 m/s) on helix's contract. Checked against hand-computed
 // cases: the odometry as helix's estimate (a 90 degree heading, body velocity), the setpoint at
 // the closest point of the plan, the setpoint and proof-of-life rates, nothing before the user's
-// request or in shadow mode, vehicle_command only when configured, and the stream stopped at the
-// plan's end and on lost odometry (domains 215-218).
+// request (made with `helix control`, as for helix-controller) or in shadow mode, vehicle_command
+// only when configured, and the stream stopped at the plan's end and on lost odometry (domains
+// 215-218).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -341,9 +342,11 @@ TEST(Px4Bridge, SetpointsFollowThePlanOnlyAfterTheRequestAndStopAtItsEnd) {
   std::this_thread::sleep_for(1500ms);
   EXPECT_EQ(run.px4->received(), 0U) << "sent before the user asked";
 
-  ASSERT_TRUE(run.ground->request_matched());
+  // The user asks with helix's CLI, as for helix-controller.
   ASSERT_TRUE(run.ground->bridge_has_odometry()) << run.bridge->output();
-  run.ground->request(1, helix::CONTROL_MODE_TRACKING);
+  Process track({kHelix, "control", "track", "--vehicle-id", "lynx-1"}, run.env);
+  ASSERT_EQ(track.wait(20s), 0) << track.output() << run.bridge->output();
+  EXPECT_NE(track.output().find("mode TRACKING"), std::string::npos) << track.output();
   ASSERT_TRUE(run.bridge->wait_for_output("bridge STREAMING", 10s)) << run.bridge->output();
   const std::int64_t from = utc_us() + 200000;
   std::this_thread::sleep_for(2200ms);
@@ -433,6 +436,10 @@ TEST(Px4Bridge, ShadowModeSendsNothingToPX4) {
   ASSERT_TRUE(run.bridge->wait_for_output("plan 4: 1001 samples", 20s)) << run.bridge->output();
   ASSERT_TRUE(run.ground->request_matched());
   ASSERT_TRUE(run.ground->bridge_has_odometry()) << run.bridge->output();
+  // PX4 holds by itself: a TRIM_HOLD is refused, with the reason, by the CLI too.
+  Process hold({kHelix, "control", "hold", "--vehicle-id", "lynx-1"}, run.env);
+  EXPECT_NE(hold.wait(20s), 0) << hold.output();
+  EXPECT_NE(hold.output().find("PX4 flies its own loops"), std::string::npos) << hold.output();
   run.ground->request(1, helix::CONTROL_MODE_TRACKING);
   ASSERT_TRUE(run.bridge->wait_for_output("shadow setpoint r_ned (", 10s)) << run.bridge->output();
   std::this_thread::sleep_for(1500ms);
