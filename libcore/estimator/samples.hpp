@@ -1,6 +1,6 @@
 // The estimator's inputs: one plain struct per sensor of the vehicle contract (idl/vehicle.idl,
-// docs/vehicle-contract.md), filled by services/convert from the topic samples (or directly from the
-// simulator in the in-process evaluation). Units SI, NED and body axes as in the contract.
+// docs/vehicle-contract.md), filled by services/convert from the topic samples (or directly from
+// the simulator in the in-process evaluation). Units SI, NED and body axes as in the contract.
 #pragma once
 
 #include <array>

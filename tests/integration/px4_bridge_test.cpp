@@ -1,8 +1,9 @@
-// The contract test of helix-px4-bridge, the test playing PX4 (none is installable here): a plain
-// Fast DDS participant with PX4's topic names (rt/[NS/]fmu/out|in/<topic>), PX4's DDS type names
-// registered as strings here (not taken from the generated code) and the QoS of PX4 v1.15's
-// uXRCE-DDS agent, written here by hand: its writers BEST_EFFORT, TRANSIENT_LOCAL, KEEP_LAST 1,
-// its readers BEST_EFFORT, VOLATILE, KEEP_LAST 2 (16 for vehicle_command). A ground station
+// The contract test of helix-px4-bridge, the test playing PX4 (none is installable here): a
+// participant with PX4's topic names (rt/[NS/]fmu/out|in/<topic>), PX4's DDS type names given as
+// strings here (not taken from the generated code) and the QoS of PX4 v1.15's uXRCE-DDS agent,
+// written for the test (tests/integration/data/px4-agent-qos.xml, not helix's profiles): its
+// writers BEST_EFFORT, TRANSIENT_LOCAL, KEEP_LAST 1, its readers BEST_EFFORT, VOLATILE,
+// KEEP_LAST 2 (16 for vehicle_command). A ground station
 // publishes a straight plan (north at 10 m/s) on helix's contract. Checked against hand-computed
 // cases: the odometry as helix's estimate (a 90 degree heading, body velocity), the setpoint at
 // the closest point of the plan, the setpoint and proof-of-life rates, nothing before the user's
@@ -14,9 +15,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -36,7 +34,6 @@
 using namespace std::chrono_literals;
 using namespace helix::test::executables;
 using helix::test::Process;
-namespace fdds = eprosima::fastdds::dds;
 namespace msgs = px4_msgs::msg::dds_;
 
 namespace {
@@ -56,30 +53,38 @@ struct Received {
 };
 
 // PX4 as its uXRCE-DDS agent shows it on DDS: odometry at 100 Hz of a vehicle the test places,
-// vehicle_status, and what PX4 would receive.
+// vehicle_status at 2 Hz, and what PX4 would receive. Its QoS is tests/integration/data/
+// px4-agent-qos.xml; each topic is first made with PX4's type name given here as a string, so
+// the bridge's generated type, whose name must equal it, is refused otherwise (Participant).
 class FakePx4 {
  public:
-  FakePx4(int domain, const std::string& ns) : prefix_("rt/" + (ns.empty() ? "" : ns + "/")) {
-    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-        domain, fdds::PARTICIPANT_QOS_DEFAULT);
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    odometry_writer_ =
-        writer<msgs::VehicleOdometry_PubSubType>("vehicle_odometry", "VehicleOdometry_");
-    status_writer_ = writer<msgs::VehicleStatus_PubSubType>("vehicle_status", "VehicleStatus_");
-    setpoint_reader_ = reader<msgs::TrajectorySetpoint_PubSubType>("trajectory_setpoint",
-                                                                   "TrajectorySetpoint_", 2);
-    mode_reader_ = reader<msgs::OffboardControlMode_PubSubType>("offboard_control_mode",
-                                                                "OffboardControlMode_", 2);
-    command_reader_ =
-        reader<msgs::VehicleCommand_PubSubType>("vehicle_command", "VehicleCommand_", 16);
+  FakePx4(int domain, const std::string& ns)
+      : prefix_("rt/" + (ns.empty() ? "" : ns + "/")),
+        participant_(options(domain)),
+        odometry_writer_(
+            participant_,
+            make<msgs::VehicleOdometry_PubSubType>("out/vehicle_odometry", "VehicleOdometry_"),
+            std::string("px4.agent.out.writer")),
+        status_writer_(participant_,
+                       make<msgs::VehicleStatus_PubSubType>("out/vehicle_status", "VehicleStatus_"),
+                       std::string("px4.agent.out.writer")),
+        setpoint_reader_(participant_,
+                         make<msgs::TrajectorySetpoint_PubSubType>("in/trajectory_setpoint",
+                                                                   "TrajectorySetpoint_"),
+                         std::string("px4.agent.in.reader")),
+        mode_reader_(participant_,
+                     make<msgs::OffboardControlMode_PubSubType>("in/offboard_control_mode",
+                                                                "OffboardControlMode_"),
+                     std::string("px4.agent.in.reader")),
+        command_reader_(
+            participant_,
+            make<msgs::VehicleCommand_PubSubType>("in/vehicle_command", "VehicleCommand_"),
+            std::string("px4.agent.command.reader")) {
     thread_ = std::thread([this] { loop(); });
   }
   ~FakePx4() {
     stop_ = true;
     thread_.join();
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
 
   // The vehicle's NED position, velocity and attitude quaternion (w, x, y, z) from now on.
@@ -107,44 +112,31 @@ class FakePx4 {
   }
 
  private:
-  template <class PubSub>
-  fdds::Topic* topic(const std::string& name, const std::string& type) {
-    const std::string type_name = "px4_msgs::msg::dds_::" + type;
-    fdds::TypeSupport support(new PubSub());
-    support.register_type(participant_, type_name);
-    return participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  static helix::dds::ParticipantOptions options(int domain) {
+    helix::dds::ParticipantOptions o;
+    o.domain_id = domain;
+    o.qos_file = kSource + "/tests/integration/data/px4-agent-qos.xml";
+    o.profile = "px4.agent";
+    o.name = "px4_micro_xrce_dds";
+    return o;
   }
+  // Registers PX4's type name for the topic rt/[NS/]fmu/<name>; returns the topic's name.
   template <class PubSub>
-  fdds::DataWriter* writer(const std::string& name, const std::string& type) {
-    fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-    qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
-    qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 1;
-    return publisher_->create_datawriter(topic<PubSub>(prefix_ + "fmu/out/" + name, type), qos);
-  }
-  template <class PubSub>
-  fdds::DataReader* reader(const std::string& name, const std::string& type, int depth) {
-    fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-    qos.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
-    qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = depth;
-    return subscriber_->create_datareader(topic<PubSub>(prefix_ + "fmu/in/" + name, type), qos);
+  std::string make(const std::string& name, const std::string& type) {
+    auto* pubsub = new PubSub();
+    pubsub->setName(("px4_msgs::msg::dds_::" + type).c_str());
+    participant_.topic_for(prefix_ + "fmu/" + name, eprosima::fastdds::dds::TypeSupport(pubsub));
+    return prefix_ + "fmu/" + name;
   }
   template <class T>
   std::vector<T> copy(const std::vector<T>& v) {
     std::lock_guard<std::mutex> lock(mutex_);
     return v;
   }
-  template <class T>
-  void drain(fdds::DataReader* reader, std::vector<Received<T>>& into) {
+  template <class Reader, class T>
+  void drain(Reader& reader, std::vector<Received<T>>& into) {
     T sample;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) into.push_back({utc_us(), sample});
-    }
+    while (reader.take(sample)) into.push_back({utc_us(), sample});
   }
   void loop() {
     auto next = std::chrono::steady_clock::now();
@@ -168,7 +160,7 @@ class FakePx4 {
     s.timestamp(static_cast<std::uint64_t>(utc_us()));
     s.nav_state(nav_state_);
     s.arming_state(arming_state_);
-    status_writer_->write(&s);
+    status_writer_.write(s);
   }
   void publish_odometry() {
     msgs::VehicleOdometry_ o;
@@ -186,15 +178,16 @@ class FakePx4 {
     o.velocity_frame(1);  // NED
     o.position_variance({0.01F, 0.01F, 0.04F});
     o.velocity_variance({0.0025F, 0.0025F, 0.01F});
-    odometry_writer_->write(&o);
+    odometry_writer_.write(o);
   }
 
   std::string prefix_;
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
-  fdds::DataWriter *odometry_writer_ = nullptr, *status_writer_ = nullptr;
-  fdds::DataReader *setpoint_reader_ = nullptr, *mode_reader_ = nullptr, *command_reader_ = nullptr;
+  helix::dds::Participant participant_;
+  helix::dds::Writer<msgs::VehicleOdometry_PubSubType> odometry_writer_;
+  helix::dds::Writer<msgs::VehicleStatus_PubSubType> status_writer_;
+  helix::dds::Reader<msgs::TrajectorySetpoint_PubSubType> setpoint_reader_;
+  helix::dds::Reader<msgs::OffboardControlMode_PubSubType> mode_reader_;
+  helix::dds::Reader<msgs::VehicleCommand_PubSubType> command_reader_;
   std::mutex mutex_;
   std::array<float, 3> r_ned_{0, 0, -50}, v_ned_{0, 0, 0}, omega_{0, 0, 0};
   std::array<float, 4> q_{1, 0, 0, 0};
