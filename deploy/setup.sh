@@ -8,7 +8,7 @@ BUILD="${HELIX_BUILD_DIR:-$ROOT/build}"
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format clang-tidy
-  clang libclang-rt-14-dev iproute2 iptables
+  clang libclang-rt-14-dev iproute2 iptables libnetfilter-queue-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libceres-dev libsundials-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev

@@ -14,6 +14,19 @@ add_executable(helix_controller_probe controller_probe.cpp)
 target_link_libraries(helix_controller_probe PRIVATE helix_dds helix_warnings)
 add_executable(helix_loop_latency_probe loop_latency_probe.cpp)
 target_link_libraries(helix_loop_latency_probe PRIVATE helix_dds helix_warnings)
+# A fixed delay on a namespace's packets for the namespace tests (the kernel here has no netem),
+# through netfilter's NFQUEUE with libnetfilter_queue (Debian libnetfilter-queue-dev); without
+# it the tests skip the delay, saying why.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(NETFILTER_QUEUE IMPORTED_TARGET libnetfilter_queue)
+endif()
+set(HELIX_LINK_DELAY "")
+if(NETFILTER_QUEUE_FOUND)
+  add_executable(helix_link_delay link_delay.cpp)
+  target_link_libraries(helix_link_delay PRIVATE PkgConfig::NETFILTER_QUEUE helix_warnings)
+  set(HELIX_LINK_DELAY "$<TARGET_FILE:helix_link_delay>")
+endif()
 
 # The subset of the paper's library the reference mission uses, built once (Ceres + CVODE, about
 # 3 min on one core) with its gains, for the tests that plan or fly on it (fixture subset_library).
@@ -35,6 +48,9 @@ set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
 set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim helix-replay helix-px4-bridge
   helix-estimator helix-controller helix_dds_probe helix_path_client helix_sim_driver
   helix_estimator_probe helix_controller_probe helix_loop_latency_probe)
+if(NETFILTER_QUEUE_FOUND)
+  list(APPEND HELIX_TEST_EXECUTABLES helix_link_delay)
+endif()
 configure_file(executables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/executables.hpp
   INPUT ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex)

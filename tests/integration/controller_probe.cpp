@@ -50,11 +50,8 @@ double distance_to_path(const std::vector<P>& path, const P& r) {
 }
 
 int run(const std::string& vehicle_id, double timeout) {
-  hd::ParticipantOptions po;
-  po.domain_id = hd::resolve_domain_id(std::nullopt);
-  po.qos_file = hd::resolve_qos_file("");
-  po.name = "controller-probe";
-  hd::Participant participant(po);
+  // Domain, QoS file and participant profile from the environment, as every service.
+  hd::Participant participant(hd::participant_options(hd::DdsCliOptions{}, "controller-probe"));
   hd::Reader<helix::PlannedTrajectoryPubSubType> plans(participant,
                                                        helix::TOPIC_PLANNED_TRAJECTORY);
   hd::Reader<helix::TrackingStatusPubSubType> statuses(participant, helix::TOPIC_TRACKING_STATUS);

@@ -22,6 +22,7 @@
 #include "executables.hpp"
 #include "process.hpp"
 
+using helix::test::figure;
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
@@ -29,12 +30,6 @@ using namespace std::chrono_literals;
 using namespace helix::test::executables;
 
 namespace {
-
-double figure(const std::string& out, const std::string& before) {
-  const auto at = out.find(before);
-  if (at == std::string::npos) return -1.0;
-  return std::stod(out.substr(at + before.size()));
-}
 
 // Output printed after `from` characters (what a process said since a point of the test).
 std::string since(const Process& p, std::size_t from) { return p.output().substr(from); }

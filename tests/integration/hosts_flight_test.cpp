@@ -4,7 +4,8 @@
 // by veth links to a bridge. Deployment (2) of docs/deploy.md: Fast DDS's Discovery Server
 // (`fastdds discovery`), every participant its client through ROS_DISCOVERY_SERVER, and no route
 // for multicast discovery to take instead. 1 % of the packets between the ground station's
-// hosts and the vehicle's is dropped (the radio link). A plan is flown in real time; then the
+// hosts and the vehicle's is dropped and the rest delayed 20 ms (the radio link; NFQUEUE and
+// helix_link_delay, since this kernel has no netem). A plan is flown in real time; then the
 // controller's host is cut off: the simulator, on the vehicle, catches the lost command stream
 // by its 200 ms deadline (not the 5 s participant lease) and holds the last controls; the link
 // restored, `helix control track` resumes tracking from the plan's closest point, and a late
@@ -25,6 +26,7 @@
 #include "process.hpp"
 #include "test_network.hpp"
 
+using helix::test::figure;
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using helix::test::TestNetwork;
@@ -35,11 +37,7 @@ using namespace helix::test::executables;
 
 namespace {
 
-double figure(const std::string& out, const std::string& before) {
-  const auto at = out.find(before);
-  if (at == std::string::npos) return -1.0;
-  return std::stod(out.substr(at + before.size()));
-}
+constexpr double kRadioDelayMs = 20.0;
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -76,6 +74,19 @@ class SevenHosts : public ::testing::Test {
           }
         }
       }
+    }
+    // And 20 ms of delay on it, both ways (what is not dropped), where the delayer was built.
+    if (kLinkDelay.empty()) {
+      delayed_ = "no delay: helix_link_delay was not built (no libnetfilter_queue)";
+    } else {
+      for (const auto& [from, to] : {std::pair{&ground, &vehicle}, std::pair{&vehicle, &ground}}) {
+        for (const auto& role : *from) {
+          for (const auto& peer : *to) {
+            ASSERT_TRUE(net_->delay(role, peer, kRadioDelayMs, kLinkDelay)) << net_->error();
+          }
+        }
+      }
+      delayed_ = "20 ms delay and ";
     }
     dir_ = std::filesystem::temp_directory_path() /
            ("helix-hosts-test-" + std::to_string(getpid()) + "-" + std::to_string(subnet));
@@ -176,6 +187,7 @@ class SevenHosts : public ::testing::Test {
   std::unique_ptr<Process> discovery_, server_, smoother_, estimator_, controller_, probe_,
       latency_, sim_;
   double discovered_ = -1.0;
+  std::string delayed_;  // what the radio link adds to its 1 % loss
 };
 
 TEST_F(SevenHosts, APlanIsFlownAcrossNamespacesAndACutControllerIsCaughtByTheSim) {
@@ -221,12 +233,16 @@ TEST_F(SevenHosts, APlanIsFlownAcrossNamespacesAndACutControllerIsCaughtByTheSim
   EXPECT_NE(late.output().find("plan of lynx-1: request 5 of helix_path_client"), std::string::npos)
       << late.output();
   std::printf(
-      "1 %% loss between the ground station's hosts and the vehicle's\n"
+      "%s1 %% loss between the ground station's hosts and the vehicle's\n"
       "discovery: the controller held the library %.2f s after the services started\n"
       "estimate -> command across namespaces: %s"
       "cut of the controller's link: the sim said \"no ActuatorCommand for %.2f s\" "
       "%.2f s after the cut\nlate joiner on the ground station: %s%s",
-      discovered_, latency_figures().c_str(), silent, noticed, late.output().c_str(), out.c_str());
+      delayed_.c_str(), discovered_, latency_figures().c_str(), silent, noticed,
+      late.output().c_str(), out.c_str());
+  const std::string delays = net_->delay_report();
+  std::printf("%s", delays.c_str());
+  EXPECT_EQ(delays.find("helix_link_delay:"), std::string::npos) << delays;
 }
 
 }  // namespace

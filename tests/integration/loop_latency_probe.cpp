@@ -37,11 +37,8 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const std::string& vehicle_id, double seconds) {
-  hd::ParticipantOptions po;
-  po.domain_id = hd::resolve_domain_id(std::nullopt);
-  po.qos_file = hd::resolve_qos_file("");
-  po.name = "loop-latency-probe";
-  hd::Participant participant(po);
+  // Domain, QoS file and participant profile from the environment, as every service.
+  hd::Participant participant(hd::participant_options(hd::DdsCliOptions{}, "loop-latency-probe"));
   hd::Reader<helix::StateEstimatePubSubType> estimates(participant, helix::TOPIC_STATE_ESTIMATE);
   hd::Reader<helix::ActuatorCommandPubSubType> commands(participant, helix::TOPIC_ACTUATOR_COMMAND);
   std::printf("latency probe ready\n");

@@ -27,12 +27,17 @@ void expect_limits(const Qos& qos, int instances, const std::string& what) {
   EXPECT_EQ(limits.max_samples, limits.max_instances * limits.max_samples_per_instance) << what;
 }
 
-TEST(QosLimits, EveryClassHoldsTheContractsVehicles) {
+// One participant on the shipped profiles, domain 129.
+hd::ParticipantOptions participant_options() {
   hd::ParticipantOptions options;
   options.domain_id = 129;
   options.qos_file = hd::resolve_qos_file("");
   options.name = "qos_limits_test";
-  hd::Participant participant(options);
+  return options;
+}
+
+TEST(QosLimits, EveryClassHoldsTheContractsVehicles) {
+  hd::Participant participant(participant_options());
   const int vehicles = static_cast<int>(helix::MAX_VEHICLES);
   const std::array<std::pair<hd::TopicClass, int>, 5> classes{{
       {hd::TopicClass::kDurable, vehicles},
@@ -60,11 +65,7 @@ TEST(QosLimits, EveryClassHoldsTheContractsVehicles) {
 // default receive buffer (net.core.rmem_default, 212992 bytes on Debian 12); the streams stay
 // synchronous (no pacing delay on the control loop).
 TEST(QosLimits, DurableWritersArePacedToFitADefaultSocketBuffer) {
-  hd::ParticipantOptions options;
-  options.domain_id = 129;
-  options.qos_file = hd::resolve_qos_file("");
-  options.name = "qos_limits_test";
-  hd::Participant participant(options);
+  hd::Participant participant(participant_options());
   const auto durable = participant.writer_qos(hd::writer_profile(hd::TopicClass::kDurable));
   EXPECT_EQ(durable.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
   EXPECT_STREQ(durable.publish_mode().flow_controller_name, hd::kPacedFlowController);

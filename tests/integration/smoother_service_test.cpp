@@ -10,7 +10,6 @@
 #include <csignal>
 #include <filesystem>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "executables.hpp"
 #include "process.hpp"
 
+using helix::test::figure;
 using helix::test::isolated_dds_env;
 using helix::test::Process;
 using namespace std::chrono_literals;
@@ -33,33 +33,19 @@ constexpr int kDomain = 125;
 const std::string kReference = "0,0,0;1500,0,-30;1500,1000,-30;0,1000,0";
 const std::string kReferenceSpeeds = "30,30,30";
 
-// The number after the first `label` in `out` (-1 when absent).
-double number_after(const std::string& out, const std::string& label) {
-  const auto at = out.find(label);
-  if (at == std::string::npos) {
-    return -1.0;
-  }
-  std::stringstream ss(out.substr(at + label.size()));
-  double value = -1.0;
-  ss >> value;
-  return value;
-}
-
 // The number just before the first `label` in `out`, "... 12 label" (-1 when absent).
 double number_before(const std::string& out, const std::string& label) {
   const auto at = out.find(label);
   const auto from = at == std::string::npos || at == 0 ? std::string::npos : out.rfind(' ', at - 1);
-  return from == std::string::npos ? -1.0 : number_after(out.substr(from, at - from), " ");
+  return from == std::string::npos ? -1.0 : figure(out.substr(from, at - from), " ");
 }
 
 // A field of helix_path_client's answer line, "name value".
-double field(const std::string& out, const std::string& name) {
-  return number_after(out, name + " ");
-}
+double field(const std::string& out, const std::string& name) { return figure(out, name + " "); }
 
 // A number of `helix plan --json` output, "\"key\": value".
 double json_number(const std::string& out, const std::string& key) {
-  return number_after(out, "\"" + key + "\": ");
+  return figure(out, "\"" + key + "\": ");
 }
 
 std::size_t count(const std::string& out, const std::string& what) {

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -91,6 +92,44 @@ class TestNetwork {
     error_ = "iptables-legacy in " + name(index(role)) + ": " + p.output();
     return false;
   }
+  // The role's host holds what it sends to `peer`'s for `delay_ms` (an NFQUEUE rule and
+  // `delayer`, tests/integration/link_delay.cpp, in its namespace: the kernel here has no netem).
+  // After a lose() rule, the packets it drops are not delayed.
+  bool delay(const std::string& role, const std::string& peer, double delay_ms,
+             const std::string& delayer) {
+    const std::string iptables = program("iptables-legacy");
+    if (iptables.empty()) {
+      error_ = "no `iptables-legacy` program (Debian package iptables)";
+      return false;
+    }
+    auto& running = delayers_[role];
+    if (!running) {
+      running = std::make_unique<Process>(in(role, {delayer, "1", std::to_string(delay_ms)}),
+                                          std::map<std::string, std::string>{});
+      if (!running->wait_for_output("link delay ready", std::chrono::seconds(10))) {
+        error_ = "helix_link_delay in " + name(index(role)) + ": " + running->output();
+        return false;
+      }
+    }
+    // --queue-bypass: should the delayer die, packets pass undelayed instead of being dropped.
+    Process p({program("ip"), "netns", "exec", name(index(role)), iptables, "-A", "OUTPUT", "-d",
+               address(peer), "-j", "NFQUEUE", "--queue-num", "1", "--queue-bypass"},
+              {});
+    if (p.wait(std::chrono::seconds(10)) == 0) return true;
+    error_ = "iptables-legacy NFQUEUE in " + name(index(role)) + ": " + p.output();
+    return false;
+  }
+  // What the delayers said (packets held, lateness), once they are stopped.
+  std::string delay_report() {
+    std::string out;
+    for (auto& [role, p] : delayers_) {
+      p->signal(SIGTERM);
+      p->wait(std::chrono::seconds(5));
+      out += role + ": " + p->output();
+    }
+    delayers_.clear();
+    return out;
+  }
   // The role's link down (its host cut off the network) or up again.
   bool cut(const std::string& role) {
     return run({"ip", "-n", name(index(role)), "link", "set", "eth0", "down"});
@@ -149,6 +188,7 @@ class TestNetwork {
 
   int subnet_;
   std::vector<std::string> roles_;
+  std::map<std::string, std::unique_ptr<Process>> delayers_;
   bool ok_ = false;
   std::string error_;
 };

@@ -123,6 +123,15 @@ std::map<std::string, std::string> isolated_dds_env(int domain_id) {
           {"HELIX_PARTICIPANT_PROFILE", ""}};
 }
 
+double figure(const std::string& out, const std::string& before) {
+  const auto at = out.find(before);
+  if (at == std::string::npos) return -1.0;
+  std::istringstream in(out.substr(at + before.size()));
+  double value = -1.0;
+  in >> value;
+  return in ? value : -1.0;
+}
+
 void adopt_env(const std::map<std::string, std::string>& env) {
   for (const auto& [key, value] : env) {
     if (value.empty()) {

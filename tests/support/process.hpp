@@ -43,6 +43,10 @@ class Process {
 // discovery server (platform trap 7).
 std::map<std::string, std::string> isolated_dds_env(int domain_id);
 
+// The number printed right after the first `before` in `out` (a figure in a process's output),
+// -1 when `before` is absent or no number follows it.
+double figure(const std::string& out, const std::string& before);
+
 // Applies `env` to this process (an empty value unsets the variable), so that its own DDS
 // participants join the same isolated domain as the processes it starts.
 void adopt_env(const std::map<std::string, std::string>& env);
