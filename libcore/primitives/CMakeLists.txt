@@ -6,6 +6,7 @@ add_library(helix_primitives STATIC
   feasibility.cpp
   kkt_residual.cpp
   maneuver_solver.cpp
+  model_cache.cpp
   refinement.cpp
   dynamics_jacobian.cpp
   transcription.cpp

@@ -56,4 +56,30 @@ PathOutputs path_outputs(const vehicle::VehicleParams& p, const vehicle::Environ
   return o;
 }
 
+ModelEvaluation evaluate_model(const vehicle::VehicleParams& p, const vehicle::Environment& env,
+                               const StateVec& z, bool derivatives) {
+  ModelEvaluation e;
+  if (!derivatives) {
+    vehicle::Outputs<double> out;
+    vehicle_rates<double>(p, env, z.data(), e.f.data(), &out);
+    e.path.load_factor = out.load_factor;
+    e.path.power_ratio = out.power_required / out.power_available;
+    return e;
+  }
+  const std::array<Jet, kNz> zj = seeded(z);
+  std::array<Jet, kNx> fj;
+  vehicle::Outputs<Jet> out;
+  vehicle_rates<Jet>(p, env, zj.data(), fj.data(), &out);
+  for (int i = 0; i < kNx; ++i) {
+    e.f(i) = fj[static_cast<std::size_t>(i)].a;
+    e.jacobian.row(i) = fj[static_cast<std::size_t>(i)].v.transpose();
+  }
+  const Jet ratio = out.power_required / out.power_available;
+  e.path.load_factor = out.load_factor.a;
+  e.path.power_ratio = ratio.a;
+  e.path.d_load_factor = out.load_factor.v.transpose();
+  e.path.d_power_ratio = ratio.v.transpose();
+  return e;
+}
+
 }  // namespace helix::primitives

@@ -27,4 +27,14 @@ struct PathOutputs {
 PathOutputs path_outputs(const vehicle::VehicleParams& p, const vehicle::Environment& env,
                          const StateVec& z, bool gradients);
 
+// f(X) and the path outputs of one model evaluation, with df/dX and the gradients if asked:
+// bit for bit what rhs() and path_outputs() return (one evaluation instead of two).
+struct ModelEvaluation {
+  RhsVec f = RhsVec::Zero();
+  RhsJacobian jacobian = RhsJacobian::Zero();  // when derivatives
+  PathOutputs path;
+};
+ModelEvaluation evaluate_model(const vehicle::VehicleParams& p, const vehicle::Environment& env,
+                               const StateVec& z, bool derivatives);
+
 }  // namespace helix::primitives

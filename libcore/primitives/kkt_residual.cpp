@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
+#include <vector>
 
 namespace helix::primitives {
 namespace {
@@ -40,17 +42,30 @@ std::vector<BoundState> bound_states(ceres::Problem& problem, const std::vector<
   return state;
 }
 
+// The problem's variable blocks in the order its residual blocks first use them. Ceres'
+// GetParameterBlocks lists them by address, so the multipliers' arithmetic (and the residual's
+// last digits) changed with where the heap put the grid: solving the same maneuver twice in one
+// process gave optimality 4.11775761e-07 and 4.11775931e-07.
+std::vector<double*> variable_blocks(ceres::Problem& problem) {
+  std::vector<ceres::ResidualBlockId> residuals;
+  problem.GetResidualBlocks(&residuals);
+  std::vector<double*> blocks, used;
+  std::unordered_set<double*> seen;
+  for (ceres::ResidualBlockId r : residuals) {
+    problem.GetParameterBlocksForResidualBlock(r, &used);
+    for (double* b : used) {
+      if (!problem.IsParameterBlockConstant(b) && seen.insert(b).second) blocks.push_back(b);
+    }
+  }
+  return blocks;
+}
+
 }  // namespace
 
 double kkt_residual(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& objective,
                     const std::vector<ConstraintBlock>& constraints,
                     const std::vector<bool>& row_active) {
-  std::vector<double*> all;
-  problem.GetParameterBlocks(&all);
-  std::vector<double*> blocks;
-  for (double* b : all) {
-    if (!problem.IsParameterBlockConstant(b)) blocks.push_back(b);
-  }
+  const std::vector<double*> blocks = variable_blocks(problem);
   ceres::Problem::EvaluateOptions f_options;
   f_options.parameter_blocks = blocks;
   f_options.residual_blocks = objective;

@@ -112,12 +112,13 @@ struct ScaledGrid {
 // constraints (26f) at the nodes and midpoints.
 void add_transcription(const vehicle::VehicleParams& params, const ManeuverOptions& options,
                        const Scales& s, const RateVec& u_from, const RateVec& u_to,
-                       ceres::Problem& problem, AugmentedLagrangian& al, ScaledGrid& v) {
+                       ceres::Problem& problem, AugmentedLagrangian& al, ScaledGrid& v,
+                       ModelCache* cache) {
   const vehicle::Environment& env = options.environment;
   const int n = v.n;
   const std::size_t nodes = v.xi.size();
   for (std::size_t k = 0; k + 1 < nodes; ++k) {
-    al.add_equality(new HermiteSimpsonDefect(&params, env, s, n),
+    al.add_equality(new HermiteSimpsonDefect(&params, env, s, n, cache),
                     {v.xi[k].data(), v.eta[k].data(), v.xi[k + 1].data(), v.eta[k + 1].data(),
                      v.eta_c[k].data(), &v.tau});
     // Simpson weight 4/6 of the rate term at the midpoint.
@@ -133,7 +134,7 @@ void add_transcription(const vehicle::VehicleParams& params, const ManeuverOptio
   problem.AddResidualBlock(new DurationCost, nullptr, &v.tau);
   for (std::size_t k = 0; k + 1 < nodes; ++k) {
     al.add_inequality(
-        new MidpointPathConstraint(&params, env, s, n, options.n_max, options.power_margin),
+        new MidpointPathConstraint(&params, env, s, n, options.n_max, options.power_margin, cache),
         {v.xi[k].data(), v.eta[k].data(), v.xi[k + 1].data(), v.eta[k + 1].data(), &v.tau});
   }
   const RateVec u_scale = s.x.tail<kNu>();
@@ -147,8 +148,9 @@ void add_transcription(const vehicle::VehicleParams& params, const ManeuverOptio
         new NodeQuadratureCost<kNu>(s.w, RateVec::Zero(), options.rate_reference,
                                     options.rate_weight / 3.0, n, 0),
         nullptr, v.eta[k].data(), &v.tau);
-    al.add_inequality(new PathConstraint(&params, env, s, options.n_max, options.power_margin),
-                      {v.xi[k].data()});
+    al.add_inequality(
+        new PathConstraint(&params, env, s, options.n_max, options.power_margin, cache),
+        {v.xi[k].data()});
   }
 }
 
@@ -208,9 +210,12 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
                         const Scales& s, const RateVec& u_from, const RateVec& u_to, double psi_end,
                         Grid& g) {
   ScaledGrid v(g, s);
+  // Two slots per node and midpoint: collisions stay rare.
+  ModelCache cache(&params, options.environment, 4 * static_cast<std::size_t>(v.n) + 8);
   ceres::Problem problem;
   AugmentedLagrangian al(&problem);
-  add_transcription(params, options, s, u_from, u_to, problem, al, v);
+  add_transcription(params, options, s, u_from, u_to, problem, al, v,
+                    options.model_cache ? &cache : nullptr);
   add_boundary_conditions(options, s, psi_end, g, problem, al, v);
   add_bounds(params, options, s, problem, v);
 

@@ -45,6 +45,9 @@ struct ManeuverOptions {
   double refinement_tolerance = RefinementOptions{}.refinement_tolerance;
   double duration_tolerance = RefinementOptions{}.duration_tolerance;
   AlOptions al = default_al();
+  // Each model evaluation of an iterate made once (model_cache.hpp); off only to show it changes
+  // nothing.
+  bool model_cache = true;
   bool verify = RefinementOptions{}.verify;
   VerificationOptions verification;
 

@@ -127,10 +127,10 @@ bool HermiteSimpsonDefect::Evaluate(double const* const* parameters, double* res
   const bool need_jac = jacobians != nullptr;
 
   RhsJacobian a0, a1, ac;
-  const StateVec f0 = full_rate(rhs(*p_, env_, x0, need_jac ? &a0 : nullptr), w0);
-  const StateVec f1 = full_rate(rhs(*p_, env_, x1, need_jac ? &a1 : nullptr), w1);
+  const StateVec f0 = full_rate(model_rhs(x0, need_jac ? &a0 : nullptr), w0);
+  const StateVec f1 = full_rate(model_rhs(x1, need_jac ? &a1 : nullptr), w1);
   const StateVec xc = 0.5 * (x0 + x1) + h / 8.0 * (f0 - f1);
-  const StateVec fc = full_rate(rhs(*p_, env_, xc, need_jac ? &ac : nullptr), wc);
+  const StateVec fc = full_rate(model_rhs(xc, need_jac ? &ac : nullptr), wc);
   const StateVec d = x1 - x0 - h / 6.0 * (f0 + 4.0 * fc + f1);
   if (!d.allFinite()) return false;
   Eigen::Map<StateVec> r(residuals);
@@ -189,7 +189,7 @@ bool PathConstraint::Evaluate(double const* const* parameters, double* residuals
                               double** jacobians) const {
   const StateVec x = s_.x.cwiseProduct(Eigen::Map<const StateVec>(parameters[0]));
   const bool need_jac = jacobians != nullptr && jacobians[0] != nullptr;
-  const PathOutputs o = path_outputs(*p_, env_, x, need_jac);
+  const PathOutputs o = model_path(x, need_jac);
   if (!path_residuals(o, n_max_, power_margin_, residuals)) return false;
   if (need_jac) {
     for (int k = 0; k < kNz; ++k) {
@@ -210,10 +210,10 @@ bool MidpointPathConstraint::Evaluate(double const* const* parameters, double* r
   const double h = dt / n_;
   const bool need_jac = jacobians != nullptr;
   RhsJacobian a0, a1;
-  const StateVec f0 = full_rate(rhs(*p_, env_, x0, need_jac ? &a0 : nullptr), w0);
-  const StateVec f1 = full_rate(rhs(*p_, env_, x1, need_jac ? &a1 : nullptr), w1);
+  const StateVec f0 = full_rate(model_rhs(x0, need_jac ? &a0 : nullptr), w0);
+  const StateVec f1 = full_rate(model_rhs(x1, need_jac ? &a1 : nullptr), w1);
   const StateVec xc = 0.5 * (x0 + x1) + h / 8.0 * (f0 - f1);
-  const PathOutputs o = path_outputs(*p_, env_, xc, need_jac);
+  const PathOutputs o = model_path(xc, need_jac);
   if (!path_residuals(o, n_max_, power_margin_, residuals)) return false;
   if (!need_jac) return true;
 

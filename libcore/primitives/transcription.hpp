@@ -11,6 +11,8 @@
 #include <cmath>
 #include <vector>
 
+#include "primitives/dynamics_jacobian.hpp"
+#include "primitives/model_cache.hpp"
 #include "primitives/state_vector.hpp"
 #include "vehicle/model.hpp"
 
@@ -57,14 +59,24 @@ Grid subdivide(const vehicle::VehicleParams& p, const vehicle::Environment& env,
 // the quadratic through w_k, w_c, w_k+1 (exactly what the collocation integrates).
 vehicle::Controls<double> control_at(const Grid& g, double t);
 
-// What every model residual below holds: the vehicle, its environment and the unknowns' scales.
+// What every model residual below holds: the vehicle, its environment, the unknowns' scales and
+// the solve's model cache (model_cache.hpp; none: every request evaluates the model).
 class ModelTerm {
  protected:
-  ModelTerm(const vehicle::VehicleParams* p, const vehicle::Environment& env, const Scales& s)
-      : p_(p), env_(env), s_(s) {}
+  ModelTerm(const vehicle::VehicleParams* p, const vehicle::Environment& env, const Scales& s,
+            ModelCache* cache)
+      : p_(p), env_(env), s_(s), cache_(cache) {}
+  RhsVec model_rhs(const StateVec& z, RhsJacobian* jacobian) const {
+    return cache_ != nullptr ? cache_->rhs(z, jacobian) : rhs(*p_, env_, z, jacobian);
+  }
+  PathOutputs model_path(const StateVec& z, bool gradients) const {
+    return cache_ != nullptr ? cache_->path_outputs(z, gradients)
+                             : path_outputs(*p_, env_, z, gradients);
+  }
   const vehicle::VehicleParams* p_;
   vehicle::Environment env_;
   Scales s_;
+  ModelCache* cache_;
 };
 
 // (33b) as a Ceres residual over the scaled (X_k, w_k, X_k+1, w_k+1, w_c, Delta t): exact
@@ -73,8 +85,8 @@ class HermiteSimpsonDefect final : public ceres::SizedCostFunction<kNz, kNz, kNu
                                    ModelTerm {
  public:
   HermiteSimpsonDefect(const vehicle::VehicleParams* p, const vehicle::Environment& env,
-                       const Scales& s, int elements)
-      : ModelTerm(p, env, s), n_(elements) {}
+                       const Scales& s, int elements, ModelCache* cache = nullptr)
+      : ModelTerm(p, env, s, cache), n_(elements) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
@@ -86,8 +98,8 @@ class HermiteSimpsonDefect final : public ceres::SizedCostFunction<kNz, kNz, kNu
 class PathConstraint final : public ceres::SizedCostFunction<2, kNz>, ModelTerm {
  public:
   PathConstraint(const vehicle::VehicleParams* p, const vehicle::Environment& env, const Scales& s,
-                 double n_max, double power_margin)
-      : ModelTerm(p, env, s), n_max_(n_max), power_margin_(power_margin) {}
+                 double n_max, double power_margin, ModelCache* cache = nullptr)
+      : ModelTerm(p, env, s, cache), n_max_(n_max), power_margin_(power_margin) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
@@ -104,8 +116,9 @@ class MidpointPathConstraint final : public ceres::SizedCostFunction<2, kNz, kNu
                                      ModelTerm {
  public:
   MidpointPathConstraint(const vehicle::VehicleParams* p, const vehicle::Environment& env,
-                         const Scales& s, int elements, double n_max, double power_margin)
-      : ModelTerm(p, env, s), n_(elements), n_max_(n_max), power_margin_(power_margin) {}
+                         const Scales& s, int elements, double n_max, double power_margin,
+                         ModelCache* cache = nullptr)
+      : ModelTerm(p, env, s, cache), n_(elements), n_max_(n_max), power_margin_(power_margin) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
