@@ -9,6 +9,7 @@
 // px4::OffboardBridge; this file owns the clock and the topics.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -132,6 +133,7 @@ class Px4Bridge {
   void on_odometry() {
     const px4::VehicleEstimate& e = bridge_.on_odometry(helix::px4_bridge::from_dds(odometry_));
     have_odometry_ = true;
+    odometry_arrived_ = std::chrono::steady_clock::now();
     if (o_.estimate != "px4") return;
     helix::px4_bridge::to_idl(e, odometry_, o_.vehicle_id, estimates_++, estimate_);
     estimate_writer_.write(estimate_);
@@ -251,6 +253,15 @@ class Px4Bridge {
                out.state == px4::BridgeState::kStopped) {
       state = helix::HEALTH_STATE_DEGRADED;
       reason = out.reason.data();
+    } else if (const double silent = std::chrono::duration<double>(
+                                         std::chrono::steady_clock::now() - odometry_arrived_)
+                                         .count();
+               silent > o_.odometry_timeout) {
+      state = helix::HEALTH_STATE_DEGRADED;
+      char text[96];
+      std::snprintf(text, sizeof text,
+                    "no odometry from PX4 for %.1f s: a TRACKING request would be refused", silent);
+      reason = text;
     } else if (out.state == px4::BridgeState::kStreaming && have_status_ && !o_.shadow &&
                nav_state_ != px4::kNavStateOffboard) {
       state = helix::HEALTH_STATE_DEGRADED;
@@ -291,6 +302,7 @@ class Px4Bridge {
   std::uint32_t plan_id_ = helix::NO_ID, request_id_ = helix::NO_ID;
   px4::BridgeState last_state_ = px4::BridgeState::kIdle;
   bool have_odometry_ = false, have_status_ = false, armed_ = false;
+  std::chrono::steady_clock::time_point odometry_arrived_{};
   std::uint8_t nav_state_ = 0;
   std::uint64_t setpoints_ = 0, estimates_ = 0;
 };

@@ -322,6 +322,10 @@ TEST(Px4Bridge, PX4sOdometryBecomesHelixsEstimateInItsNamespace) {
   EXPECT_EQ(e.covariance_labels()[2].to_string(), "r_ned.z");
   EXPECT_NEAR(e.covariance()[2 * 7], 0.04, 1e-7);
   EXPECT_NEAR(e.covariance()[5 * 7], 0.01, 1e-7);
+  // PX4 silent while nothing is flown: the health says so before anyone asks.
+  run.px4->silence(true);
+  EXPECT_TRUE(run.bridge->wait_for_output("health 2: no odometry from PX4 for", 5s))
+      << run.bridge->output();
 }
 
 TEST(Px4Bridge, SetpointsFollowThePlanOnlyAfterTheRequestAndStopAtItsEnd) {
