@@ -21,6 +21,7 @@
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "helix_dds/wall_clock.hpp"
 #include "plan_convert.hpp"
 #include "planningPubSubTypes.h"
 #include "px4/offboard_bridge.hpp"
@@ -46,9 +47,8 @@ struct Options : hd::VehicleServiceOptions {
   int target_component = 1;
 };
 
-double utc_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+// The contract's wall_stamp time base (UTC), what PX4 stamps in with UXRCE_DDS_SYNCT=1.
+double utc_now() { return hc::from_idl_time(hd::wall_clock_now()); }
 
 std::string px4_topic(const std::string& ns, const char* direction, const char* name) {
   return "rt/" + (ns.empty() ? std::string() : ns + "/") + "fmu/" + direction + "/" + name;

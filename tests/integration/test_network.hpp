@@ -79,29 +79,14 @@ class TestNetwork {
   // The role's host drops `fraction` of the packets it sends to `peer`'s, at random
   // (iptables-legacy's statistic match: the kernel here has no netem).
   bool lose(const std::string& role, const std::string& peer, double fraction) {
-    const std::string iptables = program("iptables-legacy");
-    if (iptables.empty()) {
-      error_ = "no `iptables-legacy` program (Debian package iptables)";
-      return false;
-    }
-    Process p({program("ip"), "netns", "exec", name(index(role)), iptables, "-A", "OUTPUT", "-d",
-               address(peer), "-m", "statistic", "--mode", "random", "--probability",
-               std::to_string(fraction), "-j", "DROP"},
-              {});
-    if (p.wait(std::chrono::seconds(10)) == 0) return true;
-    error_ = "iptables-legacy in " + name(index(role)) + ": " + p.output();
-    return false;
+    return iptables(role, {"-A", "OUTPUT", "-d", address(peer), "-m", "statistic", "--mode",
+                           "random", "--probability", std::to_string(fraction), "-j", "DROP"});
   }
   // The role's host holds what it sends to `peer`'s for `delay_ms` (an NFQUEUE rule and
   // `delayer`, tests/integration/link_delay.cpp, in its namespace: the kernel here has no netem).
   // After a lose() rule, the packets it drops are not delayed.
   bool delay(const std::string& role, const std::string& peer, double delay_ms,
              const std::string& delayer) {
-    const std::string iptables = program("iptables-legacy");
-    if (iptables.empty()) {
-      error_ = "no `iptables-legacy` program (Debian package iptables)";
-      return false;
-    }
     auto& running = delayers_[role];
     if (!running) {
       running = std::make_unique<Process>(in(role, {delayer, "1", std::to_string(delay_ms)}),
@@ -112,12 +97,8 @@ class TestNetwork {
       }
     }
     // --queue-bypass: should the delayer die, packets pass undelayed instead of being dropped.
-    Process p({program("ip"), "netns", "exec", name(index(role)), iptables, "-A", "OUTPUT", "-d",
-               address(peer), "-j", "NFQUEUE", "--queue-num", "1", "--queue-bypass"},
-              {});
-    if (p.wait(std::chrono::seconds(10)) == 0) return true;
-    error_ = "iptables-legacy NFQUEUE in " + name(index(role)) + ": " + p.output();
-    return false;
+    return iptables(role, {"-A", "OUTPUT", "-d", address(peer), "-j", "NFQUEUE", "--queue-num", "1",
+                           "--queue-bypass"});
   }
   // What the delayers said (packets held, lateness), once they are stopped.
   std::string delay_report() {
@@ -139,6 +120,20 @@ class TestNetwork {
   }
 
  private:
+  // iptables-legacy with `rule` inside the role's namespace (error() says why it failed).
+  bool iptables(const std::string& role, const std::vector<std::string>& rule) {
+    const std::string iptables = program("iptables-legacy");
+    if (iptables.empty()) {
+      error_ = "no `iptables-legacy` program (Debian package iptables)";
+      return false;
+    }
+    std::vector<std::string> argv{program("ip"), "netns", "exec", name(index(role)), iptables};
+    argv.insert(argv.end(), rule.begin(), rule.end());
+    Process p(argv, {});
+    if (p.wait(std::chrono::seconds(10)) == 0) return true;
+    error_ = "iptables-legacy in " + name(index(role)) + ": " + p.output();
+    return false;
+  }
   std::size_t index(const std::string& role) const {
     for (std::size_t i = 0; i < roles_.size(); ++i) {
       if (roles_[i] == role) return i;
