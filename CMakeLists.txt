@@ -56,6 +56,17 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# IPOPT (Debian coinor-libipopt-dev) for the maneuver solver's optimality cross-check only
+# (libcore/crosscheck, `helix library crosscheck`); without it the suite passes and the command
+# says it is missing.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+endif()
+option(HELIX_WITH_IPOPT "Build the IPOPT cross-check of the maneuver solver" ${IPOPT_FOUND})
+if(HELIX_WITH_IPOPT AND NOT IPOPT_FOUND)
+  message(FATAL_ERROR "HELIX_WITH_IPOPT needs IPOPT: apt-get install coinor-libipopt-dev")
+endif()
 
 # Warnings as errors on project code only (generated IDL code is not ours).
 add_library(helix_warnings INTERFACE)

@@ -10,7 +10,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format clang-tidy
   clang libclang-rt-14-dev iproute2 iptables libnetfilter-queue-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libceres-dev libsundials-dev
+  libeigen3-dev libceres-dev libsundials-dev coinor-libipopt-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libssl-dev openssl

@@ -63,6 +63,8 @@ class AugmentedLagrangian::Term final : public ceres::CostFunction {
   }
 
   bool inequality() const { return inequality_; }
+  const ceres::CostFunction* function() const { return c_.get(); }
+  const std::vector<double*>& blocks() const { return blocks_; }
   // Evaluate an inequality row as active whatever its multiplier (for the KKT residual).
   void set_force_active(bool on) { force_active_ = on; }
 
@@ -89,7 +91,14 @@ void AugmentedLagrangian::add_inequality(ceres::CostFunction* constraint,
   constraint_blocks_.push_back({problem_->AddResidualBlock(terms_.back(), nullptr, blocks), true});
 }
 
-double AugmentedLagrangian::optimality() const {
+std::vector<AugmentedLagrangian::Constraint> AugmentedLagrangian::constraints() const {
+  std::vector<Constraint> out;
+  out.reserve(terms_.size());
+  for (const Term* t : terms_) out.push_back({t->function(), t->blocks(), t->inequality()});
+  return out;
+}
+
+std::vector<ceres::ResidualBlockId> AugmentedLagrangian::objective_blocks() const {
   std::vector<ceres::ResidualBlockId> all;
   problem_->GetResidualBlocks(&all);
   std::vector<ceres::ResidualBlockId> objective;
@@ -98,6 +107,11 @@ double AugmentedLagrangian::optimality() const {
                                      [&](const ConstraintBlock& c) { return c.id == id; });
     if (!is_term) objective.push_back(id);
   }
+  return objective;
+}
+
+double AugmentedLagrangian::optimality() const {
+  const std::vector<ceres::ResidualBlockId> objective = objective_blocks();
   // Active rows: every equality; an inequality at or above -tolerance (weakly active included).
   std::vector<bool> row_active;
   for (Term* t : terms_) {

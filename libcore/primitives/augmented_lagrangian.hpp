@@ -74,6 +74,17 @@ class AugmentedLagrangian {
   // KKT residual at the current variables with least-squares multipliers (kkt_residual.hpp).
   double optimality() const;
 
+  // The constrained problem as stated, for another solver of it (libcore/crosscheck): the
+  // constraint functions c(x) = 0 / g(x) <= 0 unwrapped, and the problem's other residual blocks,
+  // the objective 1/2 |r|^2.
+  struct Constraint {
+    const ceres::CostFunction* function;
+    std::vector<double*> blocks;
+    bool inequality;
+  };
+  std::vector<Constraint> constraints() const;
+  std::vector<ceres::ResidualBlockId> objective_blocks() const;
+
  private:
   class Term;
   double max_violation(int kind) const;

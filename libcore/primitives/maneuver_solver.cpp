@@ -204,6 +204,16 @@ void add_bounds(const vehicle::VehicleParams& params, const ManeuverOptions& opt
   problem.SetParameterUpperBound(&v.tau, 0, options.max_duration / s.duration);
 }
 
+// 1/2 |r|^2 of the objective's residual blocks: J / T (DurationCost, NodeQuadratureCost).
+double objective_value(ceres::Problem& problem, const AugmentedLagrangian& al) {
+  ceres::Problem::EvaluateOptions e;
+  e.residual_blocks = al.objective_blocks();
+  e.num_threads = 1;
+  double cost = 0.0;
+  problem.Evaluate(e, &cost, nullptr, nullptr, nullptr);
+  return cost;
+}
+
 // Solves (31)-(33) on the grid g (in: warm start, out: solution), the end node constrained by
 // (26l-26p) and, if asked, Delta chi = 0.
 GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOptions& options,
@@ -221,7 +231,9 @@ GridLevel solve_on_grid(const vehicle::VehicleParams& params, const ManeuverOpti
 
   GridLevel level;
   level.elements = v.n;
-  level.al = al.solve(options.al, sparse_options(options.al));
+  level.al = options.grid_solver ? options.grid_solver(problem, al, options.al)
+                                 : al.solve(options.al, sparse_options(options.al));
+  level.cost = s.duration * objective_value(problem, al);
   v.unscale(s, g);
   level.duration = g.duration;
   level.finer_defect =

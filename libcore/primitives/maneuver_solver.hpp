@@ -4,6 +4,7 @@
 // Cholesky), then verified by CVODE re-simulation.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,13 @@
 #include "vehicle/model.hpp"
 
 namespace helix::primitives {
+
+// The solver of one grid's NLP (the problem holds the unknowns, their bounds and the objective;
+// `constraints` the transcription's equalities and inequalities), leaving the solution in the
+// problem's parameter blocks. Empty: the augmented Lagrangian around Ceres, the production path.
+// A cross-check substitutes another method on the same NLP (libcore/crosscheck: IPOPT).
+using GridNlpSolver = std::function<AlResult(ceres::Problem& problem,
+                                             AugmentedLagrangian& constraints, const AlOptions&)>;
 
 struct ManeuverOptions {
   vehicle::Environment environment;
@@ -48,6 +56,7 @@ struct ManeuverOptions {
   // Each model evaluation of an iterate made once (model_cache.hpp); off only to show it changes
   // nothing.
   bool model_cache = true;
+  GridNlpSolver grid_solver;
   bool verify = RefinementOptions{}.verify;
   VerificationOptions verification;
 
@@ -67,6 +76,7 @@ struct GridLevel {
   int elements = 0;
   double duration = 0.0;
   double finer_defect = 0.0;  // max scaled defect of the solution on the subdivided grid
+  double cost = 0.0;          // s, J (26a) of the solution on this grid
   AlResult al;
 };
 
