@@ -403,6 +403,7 @@ void finish(const ManeuverProblem& p, const Grid& g, const RefinementEnd& end,
   m.report.optimality = last.al.optimality;
   m.report.residual = max_scaled_defect(p.params, p.options.environment, g, p.scales);
   m.report.converged = last.al.ok() && end.accepted;
+  out.cost = last.cost;
   describe(p.params, p.options.environment, g, p.from, p.to, &m);
   out.grid = g;
   if (p.options.verify && !end.verified && last.al.status != AlResult::Status::kStopped) {

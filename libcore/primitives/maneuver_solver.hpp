@@ -94,6 +94,7 @@ struct ManeuverSolution {
   std::string reason;  // why not; empty when ok()
   library::Maneuver maneuver;
   Grid grid;  // the final transcription (unscaled)
+  double cost = 0.0;  // s, J (26a) on the final grid
   std::vector<GridLevel> levels;
   bool ok() const { return status == ManeuverStatus::kConverged; }
 };

@@ -7,6 +7,7 @@ add_executable(helix
   model_command.cpp
   library_command.cpp
   library_remote_command.cpp
+  crosscheck_command.cpp
   plan_command.cpp
   plan_remote_command.cpp
   controller_command.cpp
@@ -23,4 +24,7 @@ target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle hel
   CLI11::CLI11 nlohmann_json::nlohmann_json helix_warnings)
 target_compile_definitions(helix PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}"
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")
+if(HELIX_WITH_IPOPT)
+  target_link_libraries(helix PRIVATE helix_crosscheck)
+endif()
 install(TARGETS helix RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

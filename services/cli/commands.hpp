@@ -19,6 +19,8 @@ void add_model_command(CLI::App& app);       // model_command.cpp
 void add_library_command(CLI::App& app);     // library_command.cpp
 // `helix library fetch | request` (over DDS), added to the library subcommand.
 void add_library_remote_commands(CLI::App& library);  // library_remote_command.cpp
+// `helix library crosscheck` (IPOPT against the augmented Lagrangian).
+void add_library_crosscheck_command(CLI::App& library);  // crosscheck_command.cpp
 void add_plan_command(CLI::App& app);                 // plan_command.cpp
 void add_controller_command(CLI::App& app);           // controller_command.cpp
 void add_estimator_command(CLI::App& app);            // estimator_command.cpp

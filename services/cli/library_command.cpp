@@ -204,6 +204,7 @@ void add_library_command(CLI::App& app) {
               << library.maneuvers.size() << " maneuvers (kinematic)\n";
   });
   add_library_remote_commands(*lib);
+  add_library_crosscheck_command(*lib);
 }
 
 }  // namespace helix::cli

@@ -14,6 +14,9 @@ target_link_libraries(helix_bench_library PRIVATE helix_library benchmark::bench
 add_executable(helix_bench_primitives primitives_bench.cpp)
 target_link_libraries(helix_bench_primitives PRIVATE helix_primitives benchmark::benchmark_main helix_warnings)
 target_compile_definitions(helix_bench_primitives PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}")
+if(HELIX_WITH_IPOPT)
+  target_link_libraries(helix_bench_primitives PRIVATE helix_crosscheck)
+endif()
 
 add_executable(helix_bench_smoother smoother_bench.cpp)
 target_link_libraries(helix_bench_smoother PRIVATE helix_smoother helix_allocation_counter

@@ -1,11 +1,15 @@
 // Google Benchmark of the offline solvers: one Ceres trim (24) (dense, 13 unknowns), the
 // minimum-power trim (25), and one level -> turn maneuver (26) at 30 m/s with grid refinement,
-// augmented Lagrangian and CVODE verification.
+// augmented Lagrangian and CVODE verification, and the same maneuver with IPOPT (when built with
+// it).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "primitives/maneuver_solver.hpp"
+#ifdef HELIX_WITH_IPOPT
+#include "crosscheck/ipopt_grid_solver.hpp"
+#endif
 #include "primitives/trim_solver.hpp"
 #include "vehicle/vehicle_file.hpp"
 
@@ -51,13 +55,15 @@ void BM_MinPowerTrim30(benchmark::State& state) {
 }
 BENCHMARK(BM_MinPowerTrim30)->Unit(benchmark::kMicrosecond);
 
-// Arg: max grid elements of the refinement.
-void BM_ManeuverLevelToTurn30(benchmark::State& state) {
+// Arg: max grid elements of the refinement. `solver`: the grid NLP's solver (empty: the
+// augmented Lagrangian).
+void maneuver_level_to_turn_30(benchmark::State& state, const GridNlpSolver& solver) {
   const library::Trim from = solve_trim(lynx(), request(30.0, 0.0, 0.0)).trim;
   const library::Trim to = solve_trim(lynx(), request(30.0, 0.0, 0.2)).trim;
   ManeuverOptions o;
   o.max_elements = static_cast<int>(state.range(0));
   o.max_elements_verification = o.max_elements;
+  o.grid_solver = solver;
   ManeuverSolution s;
   for (auto _ : state) {
     s = solve_maneuver(lynx(), from, to, o);
@@ -75,13 +81,29 @@ void BM_ManeuverLevelToTurn30(benchmark::State& state) {
   state.counters["att_err"] = m.verification.attitude_error;
   state.counters["rate_err"] = m.verification.body_rate_error;
   state.counters["track_err"] = m.verification.track_error;
+  state.counters["J_s"] = s.cost;
 }
+
+void BM_ManeuverLevelToTurn30(benchmark::State& state) { maneuver_level_to_turn_30(state, {}); }
 BENCHMARK(BM_ManeuverLevelToTurn30)
     ->ArgName("max_elements")
     ->Arg(16)
     ->Arg(128)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+#ifdef HELIX_WITH_IPOPT
+// The same maneuver with IPOPT on every grid (libcore/crosscheck): the cross-check's speed.
+void BM_ManeuverLevelToTurn30Ipopt(benchmark::State& state) {
+  maneuver_level_to_turn_30(state, crosscheck::ipopt_grid_solver());
+}
+BENCHMARK(BM_ManeuverLevelToTurn30Ipopt)
+    ->ArgName("max_elements")
+    ->Arg(16)
+    ->Arg(128)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+#endif
 
 }  // namespace
 }  // namespace helix::primitives
