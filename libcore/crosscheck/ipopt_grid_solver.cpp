@@ -28,6 +28,12 @@ struct Block {
   bool inequality = false;
 };
 
+// Entry (row, column) of a row-major matrix with `columns` columns.
+std::size_t row_major(int row, int column, int columns) {
+  return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns) +
+         static_cast<std::size_t>(column);
+}
+
 // The free entries of a parameter block: all, none (constant) or a subset manifold's.
 std::vector<bool> free_entries(const ceres::Problem& problem, double* values) {
   const int size = problem.ParameterBlockSize(values);
@@ -41,7 +47,7 @@ std::vector<bool> free_entries(const ceres::Problem& problem, double* values) {
   int free = 0;
   for (int i = 0; i < size; ++i) {
     for (int k = 0; k < tangent; ++k) {
-      const double e = j[static_cast<std::size_t>(i * tangent + k)];
+      const double e = j[row_major(i, k, tangent)];
       if (e != 0.0 && e != 1.0) {
         throw std::invalid_argument("IPOPT cross-check: only subset manifolds are supported");
       }
@@ -150,8 +156,8 @@ class GridNlp final : public Ipopt::TNLP {
           const int v = b.variable[p][static_cast<std::size_t>(j)];
           if (v < 0) continue;
           for (int r = 0; r < rows; ++r) {
-            grad_f[v] += residuals_[static_cast<std::size_t>(r)] *
-                         jacobians_[p][static_cast<std::size_t>(r * size + j)];
+            grad_f[v] +=
+                residuals_[static_cast<std::size_t>(r)] * jacobians_[p][row_major(r, j, size)];
           }
         }
       }
@@ -194,7 +200,7 @@ class GridNlp final : public Ipopt::TNLP {
           const int size = static_cast<int>(b.variable[p].size());
           for (int j = 0; j < size; ++j) {
             if (b.variable[p][static_cast<std::size_t>(j)] < 0) continue;
-            values[k++] = jacobians_[p][static_cast<std::size_t>(r * size + j)];
+            values[k++] = jacobians_[p][row_major(r, j, size)];
           }
         }
       }
@@ -211,9 +217,9 @@ class GridNlp final : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Index iter, Number /*obj_value*/,
-                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/,
-                             Number /*d_norm*/, Number /*regularization_size*/,
-                             Number /*alpha_du*/, Number /*alpha_pr*/, Index /*ls_trials*/,
+                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/, Number /*d_norm*/,
+                             Number /*regularization_size*/, Number /*alpha_du*/,
+                             Number /*alpha_pr*/, Index /*ls_trials*/,
                              const Ipopt::IpoptData* /*ip_data*/,
                              Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     iterations_ = iter;
@@ -340,7 +346,8 @@ primitives::AlResult solve_with_ipopt(ceres::Problem& problem,
     res.reason = "IPOPT did not initialise";
     return res;
   }
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+  const Ipopt::ApplicationReturnStatus status =
+      app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
   res.outer_iterations = 1;
   res.inner_iterations = nlp->iterations();
   res.violation = constraints.violation();

@@ -157,7 +157,7 @@ void add_transcription(const vehicle::VehicleParams& params, const ManeuverOptio
 // (26g-26k): the start node and its rate are the start trim's; (26p): w(Delta t) = 0;
 // (26l-26p) fix the end node except its position and heading; Delta chi = 0 is an AL equality
 // on the end heading (fixing it outright makes the first coarse solves much less robust), and
-// so are the optional zero lateral and altitude changes.
+// so are the optional zero lateral and altitude changes and any fixed component of Delta r.
 void add_boundary_conditions(const ManeuverOptions& options, const Scales& s, double psi_end,
                              const Grid& g, ceres::Problem& problem, AugmentedLagrangian& al,
                              ScaledGrid& v) {
@@ -180,6 +180,13 @@ void add_boundary_conditions(const ManeuverOptions& options, const Scales& s, do
   if (options.zero_altitude_change) {
     const int z = ix::kR + 2;
     al.add_equality(new ComponentEquality(z, g.x.front()(z), s.x(z), s.x(z)), {v.xi.back().data()});
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::optional<double>& target = options.end_r_local[static_cast<std::size_t>(axis)];
+    if (!target) continue;
+    const int i = ix::kR + axis;
+    al.add_equality(new ComponentEquality(i, g.x.front()(i) + *target, s.x(i), s.x(i)),
+                    {v.xi.back().data()});
   }
   problem.SetManifold(v.xi.back().data(), new ceres::SubsetManifold(kNz, fixed));
 }
@@ -322,7 +329,7 @@ RefinementEnd fall_back(const ManeuverProblem& p, const Grid& good, std::size_t 
 
 // The refinement (the paper's robustness procedure, section IV-A): solve, ask the stopping
 // rule, verify, subdivide with a warm start, until the rule accepts, falls back or stops.
-// Bounded by the rule (refinement.hpp): at most 8 grids with the default caps.
+// Bounded by the rule (refinement.hpp): at most 7 grids with the default caps.
 RefinementEnd refine(const ManeuverProblem& p, Grid& g, ManeuverSolution& out) {
   const RefinementOptions rule = refinement_options(p.options);
   library::Maneuver& m = out.maneuver;

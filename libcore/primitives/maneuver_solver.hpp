@@ -4,7 +4,9 @@
 // Cholesky), then verified by CVODE re-simulation.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,9 @@ struct ManeuverOptions {
   // Delta r . e2 = 0 in L: the maneuver ends on its start line (for maneuvers between two
   // straight trims, e.g. speed changes: a straight segment cannot absorb a lateral offset).
   bool zero_lateral_change = false;
+  // Components of Delta r (27) in L fixed at the end (m; unset: free), e.g. the continuous
+  // minimum-time turn that must end on a given line (issue 16, libcore/quantization).
+  std::array<std::optional<double>, 3> end_r_local;
   double max_control_rate = 1.0;  // rad/s, |u_dot| bound of all four controls (see docs)
   // Cost (26a): J = Delta t + integral of control_weight |(u - u_lin(t)) / control_reference|^2
   // + rate_weight |u_dot / rate_reference|^2 dt, u_lin the linear blend of the two trims'
@@ -46,7 +51,9 @@ struct ManeuverOptions {
   double min_duration = 0.1;    // s, bounds of the free final time
   double max_duration = 30.0;
   double initial_duration = 0.0;  // s, 0: estimated from the two trims
-  int initial_elements = 2;
+  // The first grid of the refinement. Not 2: that grid has as many unknowns as equalities (33
+  // against 33-34) and no solver found it feasible in any maneuver (docs/primitives.md).
+  int initial_elements = 4;
   // The refinement's stopping rule and its caps: refinement.hpp.
   int max_elements = RefinementOptions{}.max_elements;
   int max_elements_verification = RefinementOptions{}.max_elements_verification;
@@ -93,7 +100,7 @@ struct ManeuverSolution {
   ManeuverStatus status = ManeuverStatus::kNotConverged;
   std::string reason;  // why not; empty when ok()
   library::Maneuver maneuver;
-  Grid grid;  // the final transcription (unscaled)
+  Grid grid;          // the final transcription (unscaled)
   double cost = 0.0;  // s, J (26a) on the final grid
   std::vector<GridLevel> levels;
   bool ok() const { return status == ManeuverStatus::kConverged; }

@@ -16,7 +16,7 @@
 //
 // Bounded: every kRefine doubles N, and none is returned once 2N exceeds both max_elements and
 // max_elements_verification: at most log2(max_elements_verification / initial_elements) + 1
-// grids with the defaults (8 from 2 elements).
+// grids with the defaults (7 from 4 elements).
 #pragma once
 
 namespace helix::primitives {

@@ -8,6 +8,7 @@ add_executable(helix
   library_command.cpp
   library_remote_command.cpp
   crosscheck_command.cpp
+  quantization_command.cpp
   plan_command.cpp
   plan_remote_command.cpp
   controller_command.cpp
@@ -20,7 +21,7 @@ add_executable(helix
 target_include_directories(helix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(helix PRIVATE helix_dds helix_kinematics helix_vehicle helix_library
   helix_library_runner helix_convert helix_smoother helix_primitives helix_flight helix_evaluation
-  helix_launcher helix_plan_convert helix_recorder
+  helix_launcher helix_plan_convert helix_recorder helix_quantization
   CLI11::CLI11 nlohmann_json::nlohmann_json helix_warnings)
 target_compile_definitions(helix PRIVATE HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA_DIR}"
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")

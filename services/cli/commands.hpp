@@ -21,12 +21,14 @@ void add_library_command(CLI::App& app);     // library_command.cpp
 void add_library_remote_commands(CLI::App& library);  // library_remote_command.cpp
 // `helix library crosscheck` (IPOPT against the augmented Lagrangian).
 void add_library_crosscheck_command(CLI::App& library);  // crosscheck_command.cpp
-void add_plan_command(CLI::App& app);                 // plan_command.cpp
-void add_controller_command(CLI::App& app);           // controller_command.cpp
-void add_estimator_command(CLI::App& app);            // estimator_command.cpp
-void add_report_command(CLI::App& app);               // report_command.cpp
-void add_control_command(CLI::App& app);              // control_command.cpp
-void add_launch_command(CLI::App& app);               // launch_command.cpp
-void add_record_command(CLI::App& app);               // record_command.cpp
+// `helix library quantization` (the compatibilized plan against the continuous problem).
+void add_library_quantization_command(CLI::App& library);  // quantization_command.cpp
+void add_plan_command(CLI::App& app);                      // plan_command.cpp
+void add_controller_command(CLI::App& app);                // controller_command.cpp
+void add_estimator_command(CLI::App& app);                 // estimator_command.cpp
+void add_report_command(CLI::App& app);                    // report_command.cpp
+void add_control_command(CLI::App& app);                   // control_command.cpp
+void add_launch_command(CLI::App& app);                    // launch_command.cpp
+void add_record_command(CLI::App& app);                    // record_command.cpp
 
 }  // namespace helix::cli

@@ -19,7 +19,8 @@
 #endif
 
 namespace helix::cli {
-namespace {
+// Named, not anonymous: the unity build compiles it with library_command.cpp.
+namespace crosscheck_command {
 
 struct CrosscheckOptions {
   std::string definition;
@@ -35,12 +36,13 @@ struct Side {
   bool ok = false;
   std::string reason;
   int elements = 0;
-  double cost = 0.0;      // s, J
-  double duration = 0.0;  // s, Delta t
+  double cost = 0.0;       // s, J
+  double duration = 0.0;   // s, Delta t
+  double delta_chi = 0.0;  // rad (29)-(30): 0 unless the Delta chi = 0 retry left it free
   double violation = 0.0;
   double optimality = 0.0;
   int iterations = 0;
-  double time = 0.0;  // s, wall, one thread
+  double time = 0.0;                                // s, wall, one thread
   nlohmann::json levels = nlohmann::json::array();  // each grid of the refinement
 };
 
@@ -65,6 +67,7 @@ Side solve(const vehicle::VehicleParams& params, const builder::LibraryDefinitio
   out.elements = s.grid.elements();
   out.cost = s.cost;
   out.duration = s.maneuver.duration;
+  out.delta_chi = s.maneuver.delta_chi;
   out.violation = s.maneuver.report.constraint_violation;
   out.optimality = s.maneuver.report.optimality;
   out.iterations = s.maneuver.report.iterations;
@@ -87,6 +90,7 @@ nlohmann::json to_json(const Side& s) {
           {"elements", s.elements},
           {"cost", s.cost},
           {"duration", s.duration},
+          {"delta_chi", s.delta_chi},
           {"violation", s.violation},
           {"optimality", s.optimality},
           {"iterations", s.iterations},
@@ -101,18 +105,22 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+constexpr double kDeg = 180.0 / M_PI;
+
 void print_row(const CrosscheckOptions& o, const std::string& name, const Side& a, const Side& b) {
   const double rel = (a.cost - b.cost) / b.cost;
-  const char* fmt = o.markdown ? "| %s | %d / %d | %.4f | %.4f | %+.3f | %.4f | %.4f | %.0e / %.0e | "
-                                 "%.2f | %.2f | %s |\n"
-                               : "%-40s %3d/%-3d J %9.4f %9.4f (%+7.3f %%) dt %8.4f %8.4f viol "
-                                 "%.0e/%.0e time %7.2f %7.2f s %s\n";
+  const char* fmt = o.markdown
+                        ? "| %s | %d / %d | %.4f | %.4f | %+.3f | %.4f | %.4f | %.1f / %.1f | "
+                          "%.0e / %.0e | %.2f | %.2f | %s |\n"
+                        : "%-40s %3d/%-3d J %9.4f %9.4f (%+7.3f %%) dt %8.4f %8.4f dchi "
+                          "%6.1f %6.1f deg viol %.0e/%.0e time %7.2f %7.2f s %s\n";
   const std::string status = a.ok && b.ok ? "both ok"
                              : a.ok       ? "IPOPT: " + b.reason
                              : b.ok       ? "AL: " + a.reason
                                           : "neither";
   std::printf(fmt, name.c_str(), a.elements, b.elements, a.cost, b.cost, 100.0 * rel, a.duration,
-              b.duration, a.violation, b.violation, a.time, b.time, status.c_str());
+              b.duration, a.delta_chi * kDeg, b.delta_chi * kDeg, a.violation, b.violation, a.time,
+              b.time, status.c_str());
   std::fflush(stdout);
 }
 
@@ -128,18 +136,18 @@ void run(const CrosscheckOptions& o) {
   }
   std::vector<builder::ManeuverSpec> specs = builder::maneuver_specs(def, trims);
   if (!o.maneuver.empty()) {
-    std::erase_if(specs, [&](const builder::ManeuverSpec& s) {
-      return s.from + "->" + s.to != o.maneuver;
-    });
+    std::erase_if(
+        specs, [&](const builder::ManeuverSpec& s) { return s.from + "->" + s.to != o.maneuver; });
     if (specs.empty()) {
       throw CliError("no maneuver '" + o.maneuver + "' in '" + o.definition +
                      "' (names are from->to, as `helix library info` lists them)");
     }
   }
   if (o.markdown) {
-    std::printf("| maneuver | N (AL / IPOPT) | J AL (s) | J IPOPT (s) | ΔJ (%%) | Δt AL (s) | "
-                "Δt IPOPT (s) | violation | time AL (s) | time IPOPT (s) | |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| maneuver | N (AL / IPOPT) | J AL (s) | J IPOPT (s) | ΔJ (%%) | Δt AL (s) | "
+        "Δt IPOPT (s) | Δχ (°) | violation | time AL (s) | time IPOPT (s) | |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   nlohmann::json rows = nlohmann::json::array();
   std::vector<double> time_al;
@@ -169,16 +177,18 @@ void run(const CrosscheckOptions& o) {
     std::cout << nlohmann::json{{"maneuvers", rows}}.dump(2) << '\n';
     return;
   }
-  std::printf("\n%zu maneuvers, %d solved by both; J within 0.5 %%: %d (worst %.3f %%); median "
-              "time AL %.2f s, IPOPT %.2f s\n",
-              specs.size(), both, within, 100.0 * worst, median(time_al), median(time_ipopt));
+  std::printf(
+      "\n%zu maneuvers, %d solved by both; J within 0.5 %%: %d (worst %.3f %%); median "
+      "time AL %.2f s, IPOPT %.2f s\n",
+      specs.size(), both, within, 100.0 * worst, median(time_al), median(time_ipopt));
 }
 
 #endif
 
-}  // namespace
+}  // namespace crosscheck_command
 
 void add_library_crosscheck_command(CLI::App& library) {
+  using namespace crosscheck_command;
   auto o = std::make_shared<CrosscheckOptions>();
   auto* c = library.add_subcommand(
       "crosscheck",

@@ -205,6 +205,7 @@ void add_library_command(CLI::App& app) {
   });
   add_library_remote_commands(*lib);
   add_library_crosscheck_command(*lib);
+  add_library_quantization_command(*lib);
 }
 
 }  // namespace helix::cli

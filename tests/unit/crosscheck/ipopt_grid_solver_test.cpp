@@ -129,7 +129,7 @@ TEST(Ipopt, StopsWhenTheCallerAsks) {
 }
 
 // The level 30 m/s -> 0.2 rad/s turn on grids up to 16 elements, once with the augmented
-// Lagrangian and once with IPOPT through the same refinement: the same optimum.
+// Lagrangian and once with IPOPT through the same refinement: the same optimum on every grid.
 TEST(Ipopt, AgreesWithTheAugmentedLagrangianOnASmallManeuver) {
   using primitives::test::lynx;
   using primitives::test::request;
@@ -141,27 +141,24 @@ TEST(Ipopt, AgreesWithTheAugmentedLagrangianOnASmallManeuver) {
   o.max_elements_verification = 16;
   o.refinement_tolerance = 0.5;
   o.verify = false;  // the NLPs are compared, not the transcription's accuracy
-  const primitives::ManeuverSolution ceres = primitives::solve_maneuver(lynx(), from.trim, to.trim, o);
+  const primitives::ManeuverSolution ceres =
+      primitives::solve_maneuver(lynx(), from.trim, to.trim, o);
   o.grid_solver = ipopt_grid_solver();
-  const primitives::ManeuverSolution ipopt = primitives::solve_maneuver(lynx(), from.trim, to.trim, o);
-  // The same ladder of grids; the 2-element one has no feasible point (both say so), every finer
-  // one converges with both, to the same J and Delta t.
+  const primitives::ManeuverSolution ipopt =
+      primitives::solve_maneuver(lynx(), from.trim, to.trim, o);
+  // The same ladder of grids (4, 8, 16 elements); each converges with both, to the same J and
+  // Delta t.
   ASSERT_EQ(ceres.levels.size(), ipopt.levels.size());
   ASSERT_GE(ceres.levels.size(), 3U);
   for (std::size_t i = 0; i < ceres.levels.size(); ++i) {
     const primitives::GridLevel& a = ceres.levels[i];
     const primitives::GridLevel& b = ipopt.levels[i];
-    std::printf("N %3d: J %.6f s (AL) %.6f s (IPOPT), dt %.5f / %.5f s, iterations %d / %d, "
-                "violation %.1e / %.1e, optimality %.1e / %.1e\n",
-                a.elements, a.cost, b.cost, a.duration, b.duration, a.al.inner_iterations,
-                b.al.inner_iterations, a.al.violation, b.al.violation, a.al.optimality,
-                b.al.optimality);
+    std::printf(
+        "N %3d: J %.6f s (AL) %.6f s (IPOPT), dt %.5f / %.5f s, iterations %d / %d, "
+        "violation %.1e / %.1e, optimality %.1e / %.1e\n",
+        a.elements, a.cost, b.cost, a.duration, b.duration, a.al.inner_iterations,
+        b.al.inner_iterations, a.al.violation, b.al.violation, a.al.optimality, b.al.optimality);
     ASSERT_EQ(a.elements, b.elements);
-    if (a.elements == 2) {
-      EXPECT_FALSE(a.al.ok());
-      EXPECT_FALSE(b.al.ok());
-      continue;
-    }
     ASSERT_TRUE(a.al.ok()) << a.al.reason;
     ASSERT_TRUE(b.al.ok()) << b.al.reason;
     EXPECT_NEAR(a.cost, b.cost, 1e-4 * b.cost);

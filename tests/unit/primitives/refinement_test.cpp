@@ -6,6 +6,8 @@
 
 #include <ostream>
 
+#include "primitives/maneuver_solver.hpp"
+
 namespace helix::primitives {
 
 void PrintTo(RefinementDecision d, std::ostream* os) {
@@ -112,12 +114,12 @@ TEST(Refinement, NotConvergedAtTheCapWithoutFallBackStops) {
   EXPECT_EQ(decide(level, after(5.5, true), without_verification()), D::kStop);
 }
 
-// The rule driven from 2 elements the way solve_maneuver does, with grids that never satisfy
-// it: at most 8 grids (2 ... 256 elements), whatever fails.
+// The rule driven from the default first grid (4 elements) the way solve_maneuver does, with
+// grids that never satisfy it: at most 7 grids (4 ... 256 elements), whatever fails.
 int grids_until_final(bool converges, bool settles, V verification) {
   RefinementState state;
   int grids = 0;
-  for (int n = 2;; n *= 2) {
+  for (int n = ManeuverOptions{}.initial_elements;; n *= 2) {
     ++grids;
     const double duration = settles ? 5.0 : 5.0 + 0.1 * grids;
     GridLevelResult level{n, converges, duration, 0.05, V::kNotRun};
@@ -132,10 +134,11 @@ int grids_until_final(bool converges, bool settles, V verification) {
 }
 
 TEST(Refinement, BoundedByTheVerificationCap) {
-  EXPECT_EQ(grids_until_final(false, true, V::kNotRun), 7);  // stops at 128
-  EXPECT_EQ(grids_until_final(true, false, V::kNotRun), 8);  // Δt never settles: 256
-  EXPECT_EQ(grids_until_final(true, true, V::kFailed), 8);   // never verifies: 256
-  EXPECT_EQ(grids_until_final(true, true, V::kPassed), 7);   // accepted at the cap
+  ASSERT_EQ(ManeuverOptions{}.initial_elements, 4);
+  EXPECT_EQ(grids_until_final(false, true, V::kNotRun), 6);  // stops at 128
+  EXPECT_EQ(grids_until_final(true, false, V::kNotRun), 7);  // Δt never settles: 256
+  EXPECT_EQ(grids_until_final(true, true, V::kFailed), 7);   // never verifies: 256
+  EXPECT_EQ(grids_until_final(true, true, V::kPassed), 6);   // accepted at the cap
 }
 
 }  // namespace
