@@ -30,10 +30,11 @@ suite() {
 }
 
 # Left out of the sanitizer pass (run in the suite): the Ceres maneuver solves, 30-160 s each
-# under the sanitizers (371 s of the pass's 12 min of test CPU time, measured), and the tests of
-# label slow (the subset library's Ceres build, 3 min plain, and the flights on it: not labelled
+# under the sanitizers (371 s of the pass's 12 min of test CPU time, measured), the price of
+# quantization (its small library and continuous problems: 97 s), and the tests of label slow
+# (the subset library's Ceres build, 3 min plain, and the flights on it: not labelled
 # integration, so -L integration leaves them out).
-SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)'
+SANITIZE_EXCLUDE='builder\.ManeuverSpec\.LevelToTurn|primitives\.Maneuver\.(DefaultGrid|ActiveLoadFactor|RefiningTheGrid)|quantization\.Price\.'
 
 # One tree for the sanitizer and the fuzz passes: clang (it builds this code under ASan twice as
 # fast as GCC 12: output_feedback.cpp 26 s against 53 s), every target with ASan + UBSan and
