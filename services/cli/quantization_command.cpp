@@ -22,7 +22,11 @@ struct QuantizationOptions {
   std::string vehicle = std::string(HELIX_VEHICLE_DATA_DIR) + "/lynx.yaml";
   double speed = 30.0;
   double climb = 30.0;
+#ifdef HELIX_WITH_IPOPT
   std::string solver = "ipopt";
+#else
+  std::string solver = "al";
+#endif
   bool json = false;
 };
 
