@@ -108,8 +108,9 @@ void add_library_quantization_command(CLI::App& library) {
   c->add_option("--speed", o->speed, "Speed of both legs, m/s");
   c->add_option("--climb", o->climb, "Altitude gained by the climb, m");
   c->add_option("--solver", o->solver,
-                "Solver of the continuous problem: ipopt (the minimum-time problem is where the "
-                "augmented Lagrangian is weakest, docs/primitives.md) or al")
+                "Solver of the continuous problem: ipopt (the default when built with it; the "
+                "minimum-time problem is where the augmented Lagrangian is weakest, "
+                "docs/primitives.md) or al")
       ->check(CLI::IsMember({"ipopt", "al"}));
   c->add_flag("--json", o->json, "JSON output");
   c->callback([o] { run(*o); });
