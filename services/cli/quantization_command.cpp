@@ -61,19 +61,19 @@ void run(const QuantizationOptions& o) {
   cases[1].request.task = quantization::Task::kClimb;
   cases[1].request.speed = o.speed;
   cases[1].request.climb = o.climb;
+  primitives::ManeuverOptions base;
+  if (o.solver == "ipopt") {
+#ifdef HELIX_WITH_IPOPT
+    base.grid_solver = crosscheck::ipopt_grid_solver();
+#else
+    throw CliError(
+        "this helix was built without IPOPT: --solver al, or install "
+        "coinor-libipopt-dev and reconfigure (HELIX_WITH_IPOPT)");
+#endif
+  }
   nlohmann::json out = nlohmann::json::object();
   bool all_ok = true;
   for (const Case& c : cases) {
-    primitives::ManeuverOptions base;
-    if (o.solver == "ipopt") {
-#ifdef HELIX_WITH_IPOPT
-      base.grid_solver = crosscheck::ipopt_grid_solver();
-#else
-      throw CliError(
-          "this helix was built without IPOPT: --solver al, or install "
-          "coinor-libipopt-dev and reconfigure (HELIX_WITH_IPOPT)");
-#endif
-    }
     const quantization::PriceResult r =
         quantization::price_of_quantization(params, lib, c.request, base);
     all_ok = all_ok && r.ok;

@@ -75,15 +75,20 @@ const library::MotionLibrary& small_library() {
   return lib;
 }
 
+// The figures of one price, for the test log.
+void print(const char* task, const PriceResult& p) {
+  std::printf(
+      "%s: plan %.3f s at %.1f m, continuous %.3f s at %.1f m (n %.3f): %.3f / %.3f s, "
+      "%+.1f %%\n",
+      task, p.plan_duration, p.plan_along, p.continuous_duration, p.continuous_along,
+      p.continuous_max_load_factor, p.plan_time, p.continuous_time, 100.0 * p.excess);
+}
+
 TEST(Price, TheContinuousTurnIsFasterAndWithinTheLoadFactorLimit) {
   PriceRequest r;
   r.task = Task::kTurn;
   const PriceResult p = price_of_quantization(lynx(), small_library(), r, coarse());
-  std::printf(
-      "turn: plan %.3f s at %.1f m, continuous %.3f s at %.1f m (n %.3f): %.3f / %.3f s, "
-      "%+.1f %%\n",
-      p.plan_duration, p.plan_along, p.continuous_duration, p.continuous_along,
-      p.continuous_max_load_factor, p.plan_time, p.continuous_time, 100.0 * p.excess);
+  print("turn", p);
   // Feasible (the limits hold) is what the claim needs: a feasible continuous trajectory faster
   // than the plan bounds the price from below. The augmented Lagrangian may stop just short of
   // its optimality tolerance on this minimum-time problem (docs/primitives.md, the cross-check).
@@ -102,11 +107,7 @@ TEST(Price, TheContinuousClimbIsNotSlowerToTheCommonPoint) {
   PriceRequest r;
   r.task = Task::kClimb;
   const PriceResult p = price_of_quantization(lynx(), small_library(), r, coarse());
-  std::printf(
-      "climb: plan %.3f s at %.1f m, continuous %.3f s at %.1f m (n %.3f): %.3f / %.3f s, "
-      "%+.1f %%\n",
-      p.plan_duration, p.plan_along, p.continuous_duration, p.continuous_along,
-      p.continuous_max_load_factor, p.plan_time, p.continuous_time, 100.0 * p.excess);
+  print("climb", p);
   ASSERT_GT(p.continuous_elements, 0) << p.reason;
   EXPECT_LE(p.continuous_violation, 1e-6) << p.reason;
   EXPECT_GE(p.excess, -1e-3);
