@@ -138,7 +138,9 @@ print(repr(math.hypot(*v)), repr(-v[2]))")
     fi
     WALL=$(python3 -c "import time; print(time.time() - $START)")
     FLIGHT="$DIST/report/$mode-$noise"
-    "$HELIX" record export "$LAUNCH/run.helixrec" --out "$FLIGHT" >/dev/null
+    "$HELIX" record export "$LAUNCH/run.mcap" --out "$FLIGHT" >/dev/null
+    echo "recorded the $mode flight ($noise): $LAUNCH/run.mcap (MCAP: open it in Foxglove or any" \
+      "MCAP reader; helix record info | export read it, docs/recording.md)"
     SIM_TIME=$(tail -n 1 "$FLIGHT/flight.csv" | cut -d, -f1)
     # run.json for helix report; the speed of the flight itself (the track job's span in the
     # launcher's log: the five processes and the recorder in lock-step) and with the launch.

@@ -56,3 +56,15 @@ add_library(helix_px4_idl STATIC ${HELIX_PX4_IDL_OUT}/px4_msgs.cxx
 target_include_directories(helix_px4_idl SYSTEM PUBLIC ${HELIX_PX4_IDL_OUT})
 target_link_libraries(helix_px4_idl PUBLIC fastrtps fastcdr)
 set_target_properties(helix_px4_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The IDL text of helix's types for the recorder's MCAP schemas (idl_files.hpp).
+set(HELIX_IDL_SCHEMAS ${CMAKE_CURRENT_BINARY_DIR}/idl_text/idl_files.cpp)
+add_custom_command(
+  OUTPUT ${HELIX_IDL_SCHEMAS}
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${HELIX_IDL_SCHEMAS}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  DEPENDS ${HELIX_IDL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  COMMENT "embed idl/*.idl as MCAP schemas"
+  VERBATIM)
+add_library(helix_idl_text STATIC ${HELIX_IDL_SCHEMAS})
+target_include_directories(helix_idl_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/text)

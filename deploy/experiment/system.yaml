@@ -6,7 +6,7 @@
 # Schema: docs/launch.md. Executables are found on PATH (deploy/main.sh puts the build's there).
 # Every log goes to RUN_DIR/logs/NAME.log; the sim records its truth in RUN_DIR/truth.log.
 #
-# Every topic is recorded to RUN_DIR/run.helixrec (helix record); `helix record export` gives the
+# Every topic is recorded to RUN_DIR/run.mcap (helix record); `helix record export` gives the
 # flight.csv `helix report` reads. The controller engages tracking by itself once the plan and a
 # usable estimate are in (--engage tracking; the lock-step loop waits at step 0 for the plan).
 name: experiment
@@ -29,7 +29,7 @@ vars:
 processes:
   - name: recorder           # every topic of the run, for the report (docs/recording.md)
     executable: helix
-    args: [record, --out, "${run_dir}/run.helixrec"]
+    args: [record, --out, "${run_dir}/run.mcap"]
     ready: started
   - name: library-server
     executable: helix-library-server

@@ -9,6 +9,7 @@
 #include "helix_dds/topic_catalog.hpp"
 #include "helix_dds/topic_tap.hpp"
 #include "helix_dds/wall_clock.hpp"
+#include "idl_schema.hpp"
 #include "recording_format.hpp"
 
 namespace helix::record {
@@ -55,7 +56,8 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
   header.start_ns = wall_ns();
   header.domain_id = static_cast<std::uint32_t>(options.participant.domain_id);
   for (const dds::TopicInfo& t : topics) {
-    header.topics.push_back({std::string(t.name), std::string(t.type), helix::SCHEMA_VERSION});
+    header.topics.push_back(
+        {std::string(t.name), std::string(t.type), helix::SCHEMA_VERSION, idl_schema(t.type)});
     result.topics.emplace_back(t.name);
   }
   result.counts.assign(topics.size(), 0);

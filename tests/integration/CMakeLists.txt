@@ -51,6 +51,10 @@ set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim h
 if(NETFILTER_QUEUE_FOUND)
   list(APPEND HELIX_TEST_EXECUTABLES helix_link_delay)
 endif()
+find_program(HELIX_NODE node)
+if(NOT HELIX_NODE)
+  set(HELIX_NODE "")
+endif()
 configure_file(executables.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/executables.hpp
   INPUT ${CMAKE_CURRENT_BINARY_DIR}/executables.hpp.genex)

@@ -121,9 +121,9 @@ Flown fly(const std::string& name, int domain, const std::string& mode, bool all
     expect_nothing_left(launched_pids(out));
     if (status != 0 && !f.failsafe) return f;
   }
-  Process exported({kHelix, "record", "export", (run / "run.helixrec").string(), "--out",
-                    (run / "export").string()},
-                   helix::test::isolated_dds_env(domain));
+  Process exported(
+      {kHelix, "record", "export", (run / "run.mcap").string(), "--out", (run / "export").string()},
+      helix::test::isolated_dds_env(domain));
   EXPECT_EQ(exported.wait(60s), 0) << exported.output();
   const auto plan = nlohmann::json::parse(read(run / "plan.json"));
   EXPECT_TRUE(plan.at("ok").get<bool>());

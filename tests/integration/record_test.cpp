@@ -3,7 +3,8 @@
 // exported truth equals, bit for bit, the truth the driver received; SIGINT stops the recorder
 // cleanly with only the topics asked for; the recorder says when it has matched a topic's writers
 // (the tests start a run then); a recorder killed with SIGKILL leaves a file that still
-// reads up to its last flush.
+// reads up to its last flush. Every recording is also read by the reference MCAP readers
+// (tests/node/check_mcap.mjs), which must count the same messages per topic.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -78,6 +79,36 @@ std::map<std::string, long> info_counts(const std::string& out) {
   return counts;
 }
 
+// What the reference readers (tests/node/check_mcap.mjs: @mcap/core, Foxglove's omgidl decoder)
+// make of a recording: every message's count per topic, -1 for a topic whose messages did not
+// all decode; "complete" is 1 when the file parsed to its end.
+std::map<std::string, long> reference_counts(const std::string& file, bool killed) {
+  std::map<std::string, long> counts;
+  if (kNode.empty()) {
+    ADD_FAILURE() << "node not found: deploy/setup.sh installs Node.js and tests/node";
+    return counts;
+  }
+  std::vector<std::string> argv{kNode, kCheckMcap, file};
+  if (killed) argv.emplace_back("--killed");
+  Process check(argv, {});
+  EXPECT_EQ(check.wait(120s), 0) << check.output();
+  std::stringstream s(check.output());
+  std::string line, topic;
+  while (std::getline(s, line)) {
+    const std::size_t quote = line.find("\"helix/");
+    if (quote != std::string::npos && line.back() == '{') {
+      topic = line.substr(quote + 1, line.find('"', quote + 1) - quote - 1);
+    }
+    long n = 0;
+    if (std::sscanf(line.c_str(), " \"count\": %ld", &n) == 1) counts[topic] = n;
+    if (std::sscanf(line.c_str(), " \"decoded\": %ld", &n) == 1 && counts[topic] != n) {
+      counts[topic] = -1;
+    }
+    if (line.find("\"complete\": true") != std::string::npos) counts["complete"] = 1;
+  }
+  return counts;
+}
+
 class Record : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -104,7 +135,7 @@ class Record : public ::testing::Test {
 };
 
 TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
-  const std::string file = path("run.helixrec");
+  const std::string file = path("run.mcap");
   Process recorder({kHelix, "record", "--out", file}, isolated_dds_env(kDomain));
   ASSERT_TRUE(recorder.wait_for_output("recording 17 topics to", 30s)) << recorder.output();
   const int steps = 200;  // 4 s at 50 Hz, default configuration (turbulence, sensors)
@@ -137,6 +168,15 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   EXPECT_GE(counts.at("helix/sim_clock"), steps + 1) << info;
   EXPECT_GE(counts.at("helix/health"), 1) << info;
   EXPECT_EQ(info.find("warning"), std::string::npos) << info;
+  // Readers nobody here wrote: every record parses, the summary and indexes agree with the
+  // records, and every message decodes with its schema, as many per topic as helix counted.
+  auto reference = reference_counts(file, false);
+  EXPECT_EQ(reference["complete"], 1);
+  reference.erase("complete");
+  EXPECT_EQ(reference.size(), 17u);
+  for (const auto& [topic, n] : reference) {
+    EXPECT_EQ(n, counts.at(topic)) << topic;
+  }
 
   const std::string out = path("csv");
   const std::string exported = run_cli({"record", "export", file, "--out", out});
@@ -188,7 +228,7 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
 }
 
 TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
-  const std::string file = path("two.helixrec");
+  const std::string file = path("two.mcap");
   Process recorder({kHelix, "record", "--out", file, "--topics", "vehicle_state,helix/sim_clock"},
                    isolated_dds_env(kDomain + 1));
   ASSERT_TRUE(recorder.wait_for_output("recording 2 topics to", 30s)) << recorder.output();
@@ -209,12 +249,12 @@ TEST_F(Record, SigintStopsCleanlyWithTheTopicsAskedFor) {
   EXPECT_EQ(counts.at("helix/vehicle_state"), 51) << info;
   EXPECT_GE(counts.at("helix/sim_clock"), 51) << info;
 
-  const std::string bad = run_cli({"record", "--out", path("x.helixrec"), "--topics", "nope"}, 1);
+  const std::string bad = run_cli({"record", "--out", path("x.mcap"), "--topics", "nope"}, 1);
   EXPECT_NE(bad.find("unknown topic 'helix/nope'"), std::string::npos) << bad;
 }
 
 TEST_F(Record, AKilledRecorderLeavesAReadableFile) {
-  const std::string file = path("killed.helixrec");
+  const std::string file = path("killed.mcap");
   Process recorder({kHelix, "record", "--out", file}, isolated_dds_env(kDomain + 2));
   ASSERT_TRUE(recorder.wait_for_output("recording", 30s)) << recorder.output();
   Process sim({kSim, "--config", ideal_, "--duration", "3"}, isolated_dds_env(kDomain + 2));
@@ -227,6 +267,12 @@ TEST_F(Record, AKilledRecorderLeavesAReadableFile) {
   std::printf("%s", info.c_str());
   // Flushed every 0.2 s: at least the first second of 50 Hz states is there.
   EXPECT_GE(info_counts(info).at("helix/vehicle_state"), 40) << info;
+  EXPECT_NE(info.find("without its data end and summary"), std::string::npos) << info;
+  // The reference stream reader reads the same chunks (its indexed reader needs the summary).
+  const auto reference = reference_counts(file, true);
+  for (const auto& [topic, n] : info_counts(info)) {
+    EXPECT_EQ(reference.at(topic), n) << topic;
+  }
   const std::string exported = run_cli({"record", "export", file, "--out", path("csv")});
   const Csv states = read_csv(path("csv") + "/vehicle_state.csv");
   ASSERT_GE(states.rows.size(), 40u);

@@ -104,10 +104,10 @@ class RecordingExport : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     header_.start_ns = 1000000000;
     header_.topics = {
-        {helix::TOPIC_VEHICLE_STATE, "helix::VehicleState", helix::SCHEMA_VERSION},
-        {helix::TOPIC_STATE_ESTIMATE, "helix::StateEstimate", helix::SCHEMA_VERSION},
-        {helix::TOPIC_TRACKING_STATUS, "helix::TrackingStatus", helix::SCHEMA_VERSION}};
-    file_ = (dir_ / "r.helixrec").string();
+        {helix::TOPIC_VEHICLE_STATE, "helix::VehicleState", helix::SCHEMA_VERSION, ""},
+        {helix::TOPIC_STATE_ESTIMATE, "helix::StateEstimate", helix::SCHEMA_VERSION, ""},
+        {helix::TOPIC_TRACKING_STATUS, "helix::TrackingStatus", helix::SCHEMA_VERSION, ""}};
+    file_ = (dir_ / "r.mcap").string();
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
