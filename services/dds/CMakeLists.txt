@@ -9,6 +9,7 @@ add_library(helix_dds STATIC
   src/service_main.cpp
   src/shutdown.cpp
   src/topic_catalog.cpp
+  src/topic_injector.cpp
   src/topic_tap.cpp)
 target_include_directories(helix_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(OpenSSL REQUIRED)

@@ -9,6 +9,6 @@ target_compile_definitions(helix-sim PRIVATE
 
 add_executable(helix-replay replay_main.cpp)
 target_link_libraries(helix-replay PRIVATE helix_vehicle_convert helix_sim helix_dds helix_vehicle
-  helix_warnings)
+  helix_recorder helix_warnings)
 
 install(TARGETS helix-sim helix-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,7 @@
-// helix-replay: plays a recorded flight log (flight_log.hpp) on the vehicle topics with the
-// vehicle contract's QoS, as a real-vehicle bridge would: truth plus noise-free sensor samples.
+// helix-replay: plays a recording back onto its topics (--recording RUN.mcap: every recorded
+// sample as it was, services/record/replayer.hpp), or a flight log (--log, flight_log.hpp) on the
+// vehicle topics, as a real-vehicle bridge would: truth plus noise-free sensor samples; both with
+// the vehicle contract's QoS.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/service_main.hpp"
 #include "helix_dds/shutdown.hpp"
+#include "replayer.hpp"
 #include "sim/flight_log.hpp"
 #include "vehicle/atmosphere.hpp"
 #include "vehiclePubSubTypes.h"
@@ -25,6 +28,9 @@ using Clock = std::chrono::steady_clock;
 
 struct Options : hd::VehicleServiceOptions {
   std::string log;
+  std::string recording;
+  std::vector<std::string> topics;
+  bool partial = false;
   double rate_factor = 1.0;
   double wait_for_reader = 0.0;
 };
@@ -105,19 +111,61 @@ class Replay {
 
 void declare_options(CLI::App& app, Options& options) {
   hd::add_vehicle_service_options(app, options, "Vehicle id on the topics");
-  app.add_option("--log", options.log, "Flight log (CSV, as written by helix-sim --record)")
-      ->required();
+  auto* log = app.add_option("--log", options.log,
+                             "Flight log (CSV, as written by helix-sim --record) to play as the "
+                             "vehicle --vehicle-id");
+  auto* recording = app.add_option("--recording", options.recording,
+                                   "Recording (MCAP, as written by helix record) to play back "
+                                   "onto its topics, every sample as recorded");
+  log->excludes(recording);
+  app.add_option("--topics", options.topics,
+                 "With --recording: the topics to play (names, comma-separated; default: all)")
+      ->delimiter(',');
+  app.add_flag("--partial", options.partial,
+               "With --recording: play the samples before a cut or corrupt part of the file");
   app.add_option("--rate-factor", options.rate_factor,
                  "Playback speed: logged seconds per wall second")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--wait-for-reader", options.wait_for_reader,
-                 "Seconds to wait for a VehicleState reader before playing (0 = do not wait)")
+                 "Seconds to wait for a reader (of VehicleState; with --recording, on every "
+                 "replayed topic) before playing (0 = do not wait)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }
 
+int replay_recording(const Options& options) {
+  helix::record::ReplayOptions ro;
+  ro.participant = hd::participant_options(options.dds, "helix-replay/recording");
+  ro.recording = options.recording;
+  ro.topics = options.topics;
+  ro.rate_factor = options.rate_factor;
+  ro.wait_for_reader = options.wait_for_reader;
+  ro.partial = options.partial;
+  const helix::record::ReplayResult r = helix::record::replay_recording(ro, std::cout);
+  if (!r.ok()) {
+    std::cerr << "helix-replay: " << r.reason << std::endl;
+    return 1;
+  }
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < r.topics.size(); ++i) {
+    std::cout << "  " << r.topics[i] << ": " << r.counts[i] << std::endl;
+    total += r.counts[i];
+  }
+  std::cout << "replayed " << total << " samples";
+  if (r.undecodable > 0) std::cout << " (" << r.undecodable << " not decodable, skipped)";
+  std::cout << std::endl;
+  return 0;
+}
+
 int run(Options& options) {
+  if (options.log.empty() == options.recording.empty()) {
+    std::cerr << "helix-replay: give --recording RUN.mcap or --log FLIGHT.csv" << std::endl;
+    return 2;
+  }
+  if (!options.recording.empty()) {
+    return replay_recording(options);
+  }
   auto log = helix::sim::read_flight_log(options.log);
   if (!log.dropped.empty()) {
     std::cerr << "helix-replay: " << options.log << ": " << log.rows.size()
@@ -131,6 +179,7 @@ int run(Options& options) {
 
 int main(int argc, char** argv) {
   return hd::service_main<Options>(
-      argc, argv, "helix-replay", "helix-replay: plays a recorded flight log on the vehicle topics",
+      argc, argv, "helix-replay",
+      "helix-replay: plays a recording back onto its topics, or a flight log on the vehicle topics",
       declare_options, run);
 }

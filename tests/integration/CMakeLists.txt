@@ -116,8 +116,10 @@ helix_integration_test(helix_test_controller_service controller_service_test.cpp
 # and smoother brought up by health, helix plan --remote as the job; a service killed and a
 # SIGINT to the launcher leave no process behind.
 helix_integration_test(helix_test_launch_integration launch_test.cpp TIMEOUT 120)
-# helix record: a lock-step run recorded and exported, SIGINT and SIGKILL (domains 175-177).
-helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120)
+# helix record: a lock-step run recorded and exported, SIGINT and SIGKILL (domains 175-177); the
+# reference MCAP readers; helix-replay of a recording (domains 231-232).
+helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120
+  LIBRARIES helix_recording)
 # DDS-Security: the files of deploy/security, a stranger and a forger refused by helix-sim, the
 # wire captured on the loopback (domains 200-206).
 helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)

@@ -4,7 +4,9 @@
 // cleanly with only the topics asked for; the recorder says when it has matched a topic's writers
 // (the tests start a run then); a recorder killed with SIGKILL leaves a file that still
 // reads up to its last flush. Every recording is also read by the reference MCAP readers
-// (tests/node/check_mcap.mjs), which must count the same messages per topic.
+// (tests/node/check_mcap.mjs), which must count the same messages per topic. helix-replay plays
+// a recording back onto the topics (domains 231-232): recorded again, it is the same samples,
+// byte for byte, in the same order.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,6 +22,7 @@
 
 #include "executables.hpp"
 #include "process.hpp"
+#include "recording_format.hpp"
 
 using helix::test::isolated_dds_env;
 using helix::test::Process;
@@ -280,6 +283,73 @@ TEST_F(Record, AKilledRecorderLeavesAReadableFile) {
     EXPECT_GT(states.at(i, "t"), states.at(i - 1, "t")) << "row " << i;
   }
   sim.wait(30s);
+}
+
+// The payloads of each topic of a recording, in file order.
+std::map<std::string, std::vector<std::vector<std::uint8_t>>> payloads(const std::string& file) {
+  helix::record::RecordingReader reader(file);
+  EXPECT_TRUE(reader.ok()) << reader.reason;
+  std::map<std::string, std::vector<std::vector<std::uint8_t>>> out;
+  for (helix::record::Record r; reader.next(r);) {
+    out[reader.header().topics[r.topic].name].push_back(r.payload);
+  }
+  EXPECT_TRUE(reader.warning.empty()) << reader.warning;
+  return out;
+}
+
+TEST_F(Record, AReplayedRecordingIsTheRunOnTheWire) {
+  const std::string topics = "vehicle_state,imu,actuator_command,sim_clock";
+  const std::string run = path("run.mcap");
+  {
+    Process recorder({kHelix, "record", "--out", run, "--topics", topics}, isolated_dds_env(231));
+    ASSERT_TRUE(recorder.wait_for_output("recording 4 topics to", 30s)) << recorder.output();
+    Process sim({kSim, "--mode", "lockstep", "--duration", "2"}, isolated_dds_env(231));
+    ASSERT_TRUE(recorder.wait_for_output("writers on helix/vehicle_state: 1", 30s))
+        << recorder.output();
+    ASSERT_TRUE(recorder.wait_for_output("writers on helix/sim_clock: 1", 30s))
+        << recorder.output();
+    Process driver({kSimDriver, "drive", "--steps", "100", "--command-readers", "2"},
+                   isolated_dds_env(231));
+    ASSERT_EQ(driver.wait(60s), 0) << driver.output();
+    ASSERT_EQ(sim.wait(30s), 0) << sim.output();
+    std::this_thread::sleep_for(300ms);
+    recorder.signal(SIGINT);
+    ASSERT_EQ(recorder.wait(20s), 0) << recorder.output();
+  }
+  const std::string again = path("again.mcap");
+  Process recorder({kHelix, "record", "--out", again, "--topics", topics}, isolated_dds_env(232));
+  ASSERT_TRUE(recorder.wait_for_output("recording 4 topics to", 30s)) << recorder.output();
+  Process replay({kReplay, "--recording", run, "--rate-factor", "4", "--wait-for-reader", "20"},
+                 isolated_dds_env(232));
+  ASSERT_EQ(replay.wait(60s), 0) << replay.output();
+  std::this_thread::sleep_for(300ms);
+  recorder.signal(SIGINT);
+  ASSERT_EQ(recorder.wait(20s), 0) << recorder.output();
+  const auto recorded = payloads(run);
+  const auto replayed = payloads(again);
+  ASSERT_EQ(recorded.at("helix/vehicle_state").size(), 101u);
+  ASSERT_EQ(recorded.at("helix/actuator_command").size(), 100u);
+  for (const auto& [topic, samples] : recorded) {
+    ASSERT_EQ(replayed.count(topic), 1u) << topic;
+    ASSERT_EQ(replayed.at(topic).size(), samples.size()) << topic;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      EXPECT_EQ(replayed.at(topic)[i], samples[i]) << topic << " sample " << i;
+    }
+  }
+
+  // A cut recording is refused naming the byte, unless --partial.
+  const auto size = std::filesystem::file_size(run);
+  std::filesystem::resize_file(run, size / 2);
+  Process refused({kReplay, "--recording", run}, isolated_dds_env(232));
+  EXPECT_EQ(refused.wait(30s), 1) << refused.output();
+  EXPECT_NE(refused.output().find("helix-replay: " + run + ": truncated record"), std::string::npos)
+      << refused.output();
+  EXPECT_NE(refused.output().find("(--partial plays the samples before it)"), std::string::npos)
+      << refused.output();
+  Process partial({kReplay, "--recording", run, "--partial", "--rate-factor", "50"},
+                  isolated_dds_env(232));
+  EXPECT_EQ(partial.wait(30s), 0) << partial.output();
+  EXPECT_NE(partial.output().find("playing the "), std::string::npos) << partial.output();
 }
 
 }  // namespace

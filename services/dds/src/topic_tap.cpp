@@ -5,15 +5,10 @@
 #include <string_view>
 #include <thread>
 
-#include "controlPubSubTypes.h"
-#include "healthPubSubTypes.h"
+#include "helix_dds/catalog_types.hpp"
 #include "helix_dds/cdr.hpp"
 #include "helix_dds/endpoints.hpp"
 #include "helix_dds/errors.hpp"
-#include "libraryPubSubTypes.h"
-#include "planningPubSubTypes.h"
-#include "simPubSubTypes.h"
-#include "vehiclePubSubTypes.h"
 
 namespace helix::dds {
 
@@ -31,14 +26,7 @@ namespace {
 
 fdds::DataReaderQos tap_qos(Participant& participant, const TopicInfo& info) {
   fdds::DataReaderQos qos = participant.reader_qos(reader_profile(info.topic_class));
-  if (qos.history().kind == fdds::KEEP_LAST_HISTORY_QOS && qos.history().depth < kTapHistoryDepth) {
-    qos.history().depth = kTapHistoryDepth;
-    auto& limits = qos.resource_limits();
-    limits.max_samples_per_instance = kTapHistoryDepth;
-    if (limits.max_instances > 0) {
-      limits.max_samples = limits.max_instances * kTapHistoryDepth;
-    }
-  }
+  deepen_history(qos);
   return qos;
 }
 
@@ -71,41 +59,6 @@ class TypedTap final : public TopicTaps::Tap {
   std::string vehicle_id_;
 };
 
-using TapFactory = std::unique_ptr<TopicTaps::Tap> (*)(Participant&, const TopicInfo&,
-                                                       const std::string&);
-
-template <class PubSubType>
-std::unique_ptr<TopicTaps::Tap> make_tap(Participant& p, const TopicInfo& info,
-                                         const std::string& vehicle_id) {
-  return std::make_unique<TypedTap<PubSubType>>(p, info, vehicle_id);
-}
-
-struct TypeEntry {
-  std::string_view type;
-  TapFactory make;
-};
-
-// Every type of the catalog (topic_catalog.cpp) with its generated PubSubType.
-constexpr TypeEntry kTypes[] = {
-    {"helix::MotionLibrary", make_tap<helix::MotionLibraryPubSubType>},
-    {"helix::PrimitiveRequest", make_tap<helix::PrimitiveRequestPubSubType>},
-    {"helix::PrimitiveReply", make_tap<helix::PrimitiveReplyPubSubType>},
-    {"helix::PathRequest", make_tap<helix::PathRequestPubSubType>},
-    {"helix::PlannedTrajectory", make_tap<helix::PlannedTrajectoryPubSubType>},
-    {"helix::PlanReply", make_tap<helix::PlanReplyPubSubType>},
-    {"helix::VehicleState", make_tap<helix::VehicleStatePubSubType>},
-    {"helix::ImuSample", make_tap<helix::ImuSamplePubSubType>},
-    {"helix::GnssSample", make_tap<helix::GnssSamplePubSubType>},
-    {"helix::HeadingSample", make_tap<helix::HeadingSamplePubSubType>},
-    {"helix::AirDataSample", make_tap<helix::AirDataSamplePubSubType>},
-    {"helix::StateEstimate", make_tap<helix::StateEstimatePubSubType>},
-    {"helix::ActuatorCommand", make_tap<helix::ActuatorCommandPubSubType>},
-    {"helix::ControlModeRequest", make_tap<helix::ControlModeRequestPubSubType>},
-    {"helix::TrackingStatus", make_tap<helix::TrackingStatusPubSubType>},
-    {"helix::SimClock", make_tap<helix::SimClockPubSubType>},
-    {"helix::Health", make_tap<helix::HealthPubSubType>},
-};
-
 }  // namespace
 
 struct TopicTaps::Waiter {
@@ -116,17 +69,14 @@ TopicTaps::TopicTaps(Participant& participant, std::span<const TopicInfo> topics
                      const std::string& vehicle_id)
     : waiter_(std::make_unique<Waiter>()) {
   for (const TopicInfo& info : topics) {
-    TapFactory make = nullptr;
-    for (const TypeEntry& e : kTypes) {
-      if (e.type == info.type) {
-        make = e.make;
-      }
-    }
-    if (make == nullptr) {
+    const bool known =
+        visit_catalog_type(info.type, [&]<class PubSubType>(detail::TypeTag<PubSubType>) {
+          taps_.push_back(std::make_unique<TypedTap<PubSubType>>(participant, info, vehicle_id));
+        });
+    if (!known) {
       throw DdsError("no tap for type '" + std::string(info.type) + "' of topic '" +
                      std::string(info.name) + "'");
     }
-    taps_.push_back(make(participant, info, vehicle_id));
     fdds::StatusCondition& condition = taps_.back()->native().get_statuscondition();
     condition.set_enabled_statuses(fdds::StatusMask::data_available());
     waiter_->wait_set.attach_condition(condition);

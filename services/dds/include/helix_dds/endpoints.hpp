@@ -67,12 +67,18 @@ class Writer {
       : Writer(participant, topic_name, writer_profile(topic_class)) {}
 
   Writer(Participant& participant, const std::string& topic_name, const std::string& profile)
+      : Writer(participant, topic_name, participant.writer_qos(profile),
+               "profile '" + profile + "'") {}
+
+  // Explicit QoS (e.g. a profile's with a deeper history); `what` names it in errors.
+  Writer(Participant& participant, const std::string& topic_name,
+         const eprosima::fastdds::dds::DataWriterQos& qos, const std::string& what = "its QoS")
       : participant_(participant) {
     auto& topic = participant.topic<PubSubType>(topic_name);
-    writer_ = participant.publisher().create_datawriter(&topic, participant.writer_qos(profile));
+    writer_ = participant.publisher().create_datawriter(&topic, qos);
     if (writer_ == nullptr) {
-      throw DdsError("could not create a writer on '" + topic_name + "' with profile '" + profile +
-                     "'" + detail::permission_hint(participant, "publish"));
+      throw DdsError("could not create a writer on '" + topic_name + "' with " + what +
+                     detail::permission_hint(participant, "publish"));
     }
   }
   ~Writer() { participant_.publisher().delete_datawriter(writer_); }

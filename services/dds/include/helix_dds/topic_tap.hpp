@@ -4,6 +4,8 @@
 // reader history, so a recorder that is descheduled for a while loses nothing.
 #pragma once
 
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -19,6 +21,21 @@ namespace helix::dds {
 
 // Reader history depth of a tap (KEEP_LAST per instance; command topics stay KEEP_ALL).
 inline constexpr int kTapHistoryDepth = 1000;
+
+// A reader's or writer's KEEP_LAST history (and its resource limits) made kTapHistoryDepth deep;
+// KEEP_ALL stays. The depth is the endpoint's own resource: peers match it as before.
+template <class EndpointQos>
+void deepen_history(EndpointQos& qos) {
+  if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS &&
+      qos.history().depth < kTapHistoryDepth) {
+    qos.history().depth = kTapHistoryDepth;
+    auto& limits = qos.resource_limits();
+    limits.max_samples_per_instance = kTapHistoryDepth;
+    if (limits.max_instances > 0) {
+      limits.max_samples = limits.max_instances * kTapHistoryDepth;
+    }
+  }
+}
 
 struct TappedSample {
   std::size_t topic = 0;              // index into the taps' topics
