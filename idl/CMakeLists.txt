@@ -57,13 +57,33 @@ target_include_directories(helix_px4_idl SYSTEM PUBLIC ${HELIX_PX4_IDL_OUT})
 target_link_libraries(helix_px4_idl PUBLIC fastrtps fastcdr)
 set_target_properties(helix_px4_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Foxglove's schemas the recorder writes for Foxglove's panels (idl/foxglove, module foxglove).
+set(HELIX_FOXGLOVE_IDL ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/foxglove.idl)
+set(HELIX_FOXGLOVE_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/foxglove)
+file(MAKE_DIRECTORY ${HELIX_FOXGLOVE_IDL_OUT})
+set(HELIX_FOXGLOVE_IDL_OUTPUTS ${HELIX_FOXGLOVE_IDL_OUT}/foxglove.cxx
+  ${HELIX_FOXGLOVE_IDL_OUT}/foxglove.h ${HELIX_FOXGLOVE_IDL_OUT}/foxglovePubSubTypes.cxx
+  ${HELIX_FOXGLOVE_IDL_OUT}/foxglovePubSubTypes.h)
+add_custom_command(
+  OUTPUT ${HELIX_FOXGLOVE_IDL_OUTPUTS}
+  COMMAND ${FASTDDSGEN} -replace -cs -d ${HELIX_FOXGLOVE_IDL_OUT} ${HELIX_FOXGLOVE_IDL}
+  DEPENDS ${HELIX_FOXGLOVE_IDL}
+  COMMENT "fastddsgen idl/foxglove/foxglove.idl"
+  VERBATIM)
+add_custom_target(helix_foxglove_idl_generated DEPENDS ${HELIX_FOXGLOVE_IDL_OUTPUTS})
+add_dependencies(helix_idl_generated helix_foxglove_idl_generated)
+add_library(helix_foxglove_idl STATIC ${HELIX_FOXGLOVE_IDL_OUT}/foxglove.cxx
+  ${HELIX_FOXGLOVE_IDL_OUT}/foxglovePubSubTypes.cxx)
+target_include_directories(helix_foxglove_idl SYSTEM PUBLIC ${HELIX_FOXGLOVE_IDL_OUT})
+target_link_libraries(helix_foxglove_idl PUBLIC fastrtps fastcdr)
+
 # The IDL text of helix's types for the recorder's MCAP schemas (idl_files.hpp).
 set(HELIX_IDL_SCHEMAS ${CMAKE_CURRENT_BINARY_DIR}/idl_text/idl_files.cpp)
 add_custom_command(
   OUTPUT ${HELIX_IDL_SCHEMAS}
   COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${HELIX_IDL_SCHEMAS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
-  DEPENDS ${HELIX_IDL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  DEPENDS ${HELIX_IDL_FILES} ${HELIX_FOXGLOVE_IDL} ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
   COMMENT "embed idl/*.idl as MCAP schemas"
   VERBATIM)
 add_library(helix_idl_text STATIC ${HELIX_IDL_SCHEMAS})

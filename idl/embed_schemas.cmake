@@ -1,6 +1,6 @@
-# Writes OUT, a C++ source holding every IDL_DIR/*.idl verbatim (idl/text/idl_files.hpp), so the
+# Writes OUT, a C++ source holding every IDL_DIR/*.idl and IDL_DIR/foxglove/*.idl verbatim (idl/text/idl_files.hpp), so the
 # recorder's MCAP schemas are the IDL the types were generated from. Run at build time (cmake -P).
-file(GLOB IDL_FILES ${IDL_DIR}/*.idl)
+file(GLOB IDL_FILES ${IDL_DIR}/*.idl ${IDL_DIR}/foxglove/*.idl)
 list(SORT IDL_FILES)
 set(body "")
 foreach(idl ${IDL_FILES})

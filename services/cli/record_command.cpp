@@ -18,6 +18,7 @@ struct RecordOptions {
   dds::DdsCliOptions dds;
   std::string out;
   bool force = false;  // --force: an existing --out is replaced
+  bool no_foxglove = false;
   std::vector<std::string> topics;
   double duration = 0.0;
   std::string vehicle_id;
@@ -38,6 +39,7 @@ void run_record(const RecordOptions& o) {
   ro.replace = o.force;
   ro.topics = o.topics;
   ro.duration = o.duration;
+  ro.foxglove = !o.no_foxglove;
   ro.vehicle_id = o.vehicle_id;
   const record::RecorderResult r = record::record_topics(ro, std::cout);
   if (!r.ok()) {
@@ -111,6 +113,10 @@ void add_record_command(CLI::App& app) {
   rec->add_option("--topics", o->topics, "Topics to record, comma-separated (default: all)")
       ->delimiter(',');
   rec->add_option("--duration", o->duration, "Seconds to record (default: until SIGINT/SIGTERM)");
+  rec->add_flag(
+      "--no-foxglove", o->no_foxglove,
+      "Leave out the channels Foxglove's 3-D panel draws (foxglove/tf, foxglove/planned_path, "
+      "foxglove/flown_path)");
   rec->add_option("--vehicle-id", o->vehicle_id,
                   "Only this vehicle's samples of the per-vehicle topics (default: all)");
   rec->require_subcommand(0, 1);

@@ -84,12 +84,14 @@ bool defines(const std::string& text, const std::string& name) {
 }  // namespace
 
 std::string idl_schema(std::string_view type) {
-  const std::string prefix = "helix::";
-  if (type.substr(0, prefix.size()) != prefix || type.find("::", prefix.size()) != type.npos) {
+  const std::size_t colons = type.find("::");
+  if (colons == std::string_view::npos || colons == 0 ||
+      type.find("::", colons + 2) != std::string_view::npos) {
     throw IdlSchemaError("no IDL schema for '" + std::string(type) +
-                         "': helix's types are helix::Name");
+                         "': a recorded type is module::Name (helix::, foxglove::)");
   }
-  const std::string name(type.substr(prefix.size()));
+  const std::string module = "module " + std::string(type.substr(0, colons)) + " {";
+  const std::string name(type.substr(colons + 2));
   struct File {
     std::string name, text;
     std::vector<std::string> includes;
@@ -100,11 +102,12 @@ std::string idl_schema(std::string_view type) {
     file.text = strip_idl(f.text, file.includes);
     files.push_back(std::move(file));
   }
-  const auto home = std::find_if(files.begin(), files.end(),
-                                 [&](const File& f) { return defines(f.text, name); });
+  const auto home = std::find_if(files.begin(), files.end(), [&](const File& f) {
+    return f.text.find(module) != std::string::npos && defines(f.text, name);
+  });
   if (home == files.end()) {
     throw IdlSchemaError("no IDL schema for '" + std::string(type) + "': no idl/*.idl defines " +
-                         name);
+                         name + " in " + module.substr(0, module.size() - 2));
   }
   std::string schema;
   std::vector<std::string> done;

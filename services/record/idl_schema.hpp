@@ -15,8 +15,8 @@ struct IdlSchemaError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// `type` as registered, e.g. "helix::VehicleState"; throws IdlSchemaError naming a type that no
-// idl/*.idl defines.
+// `type` as registered, e.g. "helix::VehicleState" (or one of Foxglove's, idl/foxglove:
+// "foxglove::PosesInFrame"); throws IdlSchemaError naming a type that no IDL file defines.
 std::string idl_schema(std::string_view type);
 
 // `text` without comments, blank lines and preprocessor lines; the files its #include lines

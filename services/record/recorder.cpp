@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common.h"
+#include "foxglove_channels.hpp"
 #include "helix_dds/errors.hpp"
 #include "helix_dds/health_reporter.hpp"
 #include "helix_dds/shutdown.hpp"
@@ -60,7 +61,15 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
         {std::string(t.name), std::string(t.type), helix::SCHEMA_VERSION, idl_schema(t.type)});
     result.topics.emplace_back(t.name);
   }
-  result.counts.assign(topics.size(), 0);
+  const std::size_t derived = header.topics.size();  // Foxglove's channels follow helix's
+  const bool foxglove_channels = options.foxglove && options.topics.empty();
+  if (foxglove_channels) {
+    for (RecordingTopic& t : FoxgloveChannels::topics()) {
+      result.topics.push_back(t.name);
+      header.topics.push_back(std::move(t));
+    }
+  }
+  result.counts.assign(header.topics.size(), 0);
   RecordingWriter writer(options.out, header, options.replace);
   if (!writer.ok()) {
     result.reason = writer.reason;
@@ -79,10 +88,21 @@ RecorderResult record_topics(const RecorderOptions& options, std::ostream& log) 
   const auto started = Clock::now();
   auto last_flush = started;
   const auto flush_period = std::chrono::duration<double>(options.flush_period);
-  const auto sink = [&](const dds::TappedSample& s) {
-    if (writer.append(static_cast<std::uint32_t>(s.topic), s.reception_ns, s.source_ns, s.cdr)) {
-      ++result.counts[s.topic];
+  FoxgloveChannels foxglove;
+  const auto append = [&](std::size_t topic, std::int64_t receive_ns, std::int64_t source_ns,
+                          std::span<const std::uint8_t> cdr) {
+    if (writer.append(static_cast<std::uint32_t>(topic), receive_ns, source_ns, cdr)) {
+      ++result.counts[topic];
       ++result.records;
+    }
+  };
+  const auto sink = [&](const dds::TappedSample& s) {
+    append(s.topic, s.reception_ns, s.source_ns, s.cdr);
+    if (foxglove_channels) {
+      foxglove.take(topics[s.topic].name, s.cdr, s.reception_ns,
+                    [&](std::size_t channel, const std::vector<std::uint8_t>& cdr) {
+                      append(derived + channel, s.reception_ns, s.reception_ns, cdr);
+                    });
     }
   };
   while (writer.ok() && !dds::wait_for_shutdown(std::chrono::milliseconds(0))) {

@@ -22,6 +22,7 @@ struct RecorderOptions {
   double duration = 0.0;            // s of wall time; 0 = until SIGINT/SIGTERM
   std::string vehicle_id;           // non-empty: per-vehicle topics only for this vehicle
   double flush_period = 0.2;        // s between flushes of the file
+  bool foxglove = true;  // also Foxglove's channels (foxglove_channels.hpp), when recording all
 };
 
 struct RecorderResult {

@@ -203,7 +203,11 @@ RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader&
     put(channels_, static_cast<std::uint16_t>(known - types.begin() + 1));
     put_string(channels_, t.name);
     put_string(channels_, "cdr");
-    put_map(channels_, {{"schema_version", std::to_string(t.schema_version)}});
+    if (t.schema_version != 0) {
+      put_map(channels_, {{"schema_version", std::to_string(t.schema_version)}});
+    } else {
+      put_map(channels_, {});
+    }
     end_record(channels_, c);
   }
   b.insert(b.end(), schemas_.begin(), schemas_.end());

@@ -34,8 +34,14 @@ std::vector<std::size_t> selected(const RecordingHeader& header,
     }
     picked.push_back(static_cast<std::size_t>(at - header.topics.begin()));
   }
-  if (names.empty()) {
-    for (std::size_t i = 0; i < header.topics.size(); ++i) picked.push_back(i);
+  if (names.empty()) {  // every topic of the contract (not the recorder's Foxglove channels)
+    for (std::size_t i = 0; i < header.topics.size(); ++i) {
+      const auto catalog = dds::topic_catalog();
+      const bool helix = std::any_of(catalog.begin(), catalog.end(), [&](const dds::TopicInfo& c) {
+        return c.name == header.topics[i].name;
+      });
+      if (helix) picked.push_back(i);
+    }
   }
   for (const std::size_t i : picked) {
     const RecordingTopic& t = header.topics[i];

@@ -6,6 +6,8 @@
 // bounds of the compatibilized plan — measured against the plan's own samples, not against the
 // controller's closest point — and the non-compatibilized plan (instant switches) is flown with
 // clearly larger errors. A service killed mid-flight ends the launch naming it, with nothing left.
+// The compatibilized run's recording is read by the reference MCAP readers: its plan decodes to
+// the samples `helix plan --json` printed, and Foxglove's planned path is those samples.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -100,6 +102,36 @@ struct Flown {
   double wall = 0.0;      // s, the launch from start to end
 };
 
+// The recording read by the reference readers (tests/node/check_mcap.mjs): the plan decodes, with
+// the schema the recording carries, to the samples `helix plan --json` printed, double for
+// double; Foxglove's planned path is one pose per sample, at its r*.
+void expect_recording_holds_the_plan(const fs::path& run, const nlohmann::json& plan) {
+  ASSERT_FALSE(kNode.empty()) << "node not found: deploy/setup.sh installs Node.js";
+  auto dump = [&](const std::string& topic) {
+    Process p({kNode, kCheckMcap, (run / "run.mcap").string(), "--dump", topic}, {});
+    EXPECT_EQ(p.wait(120s), 0) << p.output().substr(0, 2000);
+    return nlohmann::json::parse(p.output());
+  };
+  const auto plans = dump("helix/planned_trajectory");
+  const auto paths = dump("foxglove/planned_path");
+  ASSERT_FALSE(plans.empty());
+  ASSERT_EQ(paths.size(), plans.size());
+  const auto& recorded = plans.back().at("samples");
+  const auto& poses = paths.back().at("poses");
+  const auto& printed = plan.at("samples");
+  ASSERT_EQ(recorded.size(), printed.size());
+  ASSERT_EQ(poses.size(), printed.size());
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    EXPECT_EQ(recorded[i].at("t").get<double>(), printed[i].at("t").get<double>()) << i;
+    for (int k = 0; k < 3; ++k) {
+      const char* axis = k == 0 ? "x" : k == 1 ? "y" : "z";
+      const double r = printed[i].at("r_ned")[static_cast<std::size_t>(k)].get<double>();
+      EXPECT_EQ(recorded[i].at("r_ned").at(axis).get<double>(), r) << i << axis;
+      EXPECT_EQ(poses[i].at("position").at(axis).get<double>(), r) << i << axis;
+    }
+  }
+}
+
 // One launch of the system file, to its end; the figures from its recording and its plan.
 Flown fly(const std::string& name, int domain, const std::string& mode, bool allow_failsafe,
           const std::string& security_dir = "") {
@@ -127,6 +159,7 @@ Flown fly(const std::string& name, int domain, const std::string& mode, bool all
   EXPECT_EQ(exported.wait(60s), 0) << exported.output();
   const auto plan = nlohmann::json::parse(read(run / "plan.json"));
   EXPECT_TRUE(plan.at("ok").get<bool>());
+  if (name == "compatibilized") expect_recording_holds_the_plan(run, plan);
   std::vector<Eigen::Vector3d> path;
   for (const auto& s : plan.at("samples")) {
     const auto& r = s.at("r_ned");

@@ -98,8 +98,8 @@ std::map<std::string, long> reference_counts(const std::string& file, bool kille
   std::stringstream s(check.output());
   std::string line, topic;
   while (std::getline(s, line)) {
-    const std::size_t quote = line.find("\"helix/");
-    if (quote != std::string::npos && line.back() == '{') {
+    const std::size_t quote = line.find('"');
+    if (line.rfind("  \"", 0) == 0 && line.back() == '{') {  // a channel: "  \"topic\": {"
       topic = line.substr(quote + 1, line.find('"', quote + 1) - quote - 1);
     }
     long n = 0;
@@ -176,10 +176,14 @@ TEST_F(Record, LockStepRunIsRecordedWholeAndExportsTheTruthTheDriverSaw) {
   auto reference = reference_counts(file, false);
   EXPECT_EQ(reference["complete"], 1);
   reference.erase("complete");
-  EXPECT_EQ(reference.size(), 17u);
+  EXPECT_EQ(reference.size(), 20u);
   for (const auto& [topic, n] : reference) {
     EXPECT_EQ(n, counts.at(topic)) << topic;
   }
+  // Foxglove's channels: a pose per state; the flown path at states 0, 100 and 200; no plan.
+  EXPECT_EQ(counts.at("foxglove/tf"), steps + 1) << info;
+  EXPECT_EQ(counts.at("foxglove/flown_path"), 3) << info;
+  EXPECT_EQ(counts.at("foxglove/planned_path"), 0) << info;
 
   const std::string out = path("csv");
   const std::string exported = run_cli({"record", "export", file, "--out", out});
@@ -330,6 +334,7 @@ TEST_F(Record, AReplayedRecordingIsTheRunOnTheWire) {
   ASSERT_EQ(recorded.at("helix/vehicle_state").size(), 101u);
   ASSERT_EQ(recorded.at("helix/actuator_command").size(), 100u);
   for (const auto& [topic, samples] : recorded) {
+    if (topic.rfind("foxglove/", 0) == 0) continue;  // derived by each recorder, at its times
     ASSERT_EQ(replayed.count(topic), 1u) << topic;
     ASSERT_EQ(replayed.at(topic).size(), samples.size()) << topic;
     for (std::size_t i = 0; i < samples.size(); ++i) {

@@ -9,12 +9,15 @@
 // statistics, one chunk index per chunk, every channel's schema (omgidl, named by its type),
 // and readMessages() through the message indexes giving every message once, in log-time order.
 // Every message is decoded with its channel's schema; its schema_version must be the channel's.
+// A channel with one of Foxglove's schemas (foxglove::Type) must have Foxglove's fields, in
+// order, with their types (@foxglove/schemas, the definitions Foxglove generates its own from).
 // Prints a JSON summary {complete, records, chunks, channels: {topic: {type, count, decoded}}};
 // --dump TOPIC prints that topic's decoded messages instead. Exit status 1 on any mismatch.
 import { readFileSync } from "node:fs";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
+import foxglove from "@foxglove/schemas/internal.js";
 
 const args = process.argv.slice(2);
 const file = args[0];
@@ -48,6 +51,27 @@ const complete = stream.done();
 if (!killed && streamError) fail(`stream reader: ${streamError}`);
 if (!killed && !complete) fail(`stream reader: ${stream.bytesRemaining()} bytes left unparsed`);
 
+// `typeName` of the parsed IDL `defs` against Foxglove's definition `schema`.
+function sameShape(defs, typeName, schema, path) {
+  const def = defs.find((d) => d.name === typeName);
+  if (!def) return fail(`${path}: no definition ${typeName}`);
+  const fields = def.definitions.filter((f) => !f.isConstant);
+  if (fields.length !== schema.fields.length) {
+    fail(`${path}: ${fields.length} fields, Foxglove's ${schema.name} has ${schema.fields.length}`);
+  }
+  schema.fields.forEach((f, i) => {
+    const mine = fields[i];
+    const at = `${path}.${f.name}`;
+    if (!mine || mine.name !== f.name) return fail(`${at}: field ${i} is ${mine?.name}`);
+    if (Boolean(f.array) !== Boolean(mine.isArray)) fail(`${at}: array ${mine.isArray}`);
+    if (f.type.type === "primitive") {
+      if (mine.type !== f.type.name) fail(`${at}: ${mine.type}, Foxglove's is ${f.type.name}`);
+    } else {
+      sameShape(defs, mine.type, f.type.schema, at);
+    }
+  });
+}
+
 const readers = new Map();
 function readerOf(channel) {
   if (!readers.has(channel.id)) {
@@ -59,7 +83,13 @@ function readerOf(channel) {
       if (schema.encoding !== "omgidl") fail(`${channel.topic}: schema encoding ${schema.encoding}`);
       if (channel.messageEncoding !== "cdr") fail(`${channel.topic}: encoding ${channel.messageEncoding}`);
       const text = new TextDecoder().decode(schema.data);
-      readers.set(channel.id, new MessageReader(schema.name, parseIDL(text)));
+      const defs = parseIDL(text);
+      if (schema.name.startsWith("foxglove::")) {
+        const theirs = foxglove.foxgloveMessageSchemas[schema.name.slice("foxglove::".length)];
+        if (!theirs) fail(`${channel.topic}: ${schema.name} is not one of Foxglove's schemas`);
+        else sameShape(defs, schema.name, theirs, schema.name);
+      }
+      readers.set(channel.id, new MessageReader(schema.name, defs));
     }
   }
   return readers.get(channel.id);
@@ -79,8 +109,8 @@ function decode(channel, data) {
   const reader = readerOf(channel);
   if (!reader) return;
   const m = reader.readMessage(data);
-  const version = Number(channel.metadata.get("schema_version"));
-  if (m.schema_version !== version) {
+  const version = Number(channel.metadata.get("schema_version") ?? 0);
+  if (version !== 0 && m.schema_version !== version) {
     fail(`${channel.topic}: schema_version ${m.schema_version}, channel says ${version}`);
   }
   ++summary.channels[channel.topic].decoded;

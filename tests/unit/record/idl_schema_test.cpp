@@ -53,10 +53,15 @@ TEST(IdlSchema, EveryCatalogTopicHasASchemaAndUnknownTypesAreNamed) {
     idl_schema("helix::NoSuchType");
     ADD_FAILURE() << "no error";
   } catch (const IdlSchemaError& e) {
-    EXPECT_NE(std::string(e.what()).find("no idl/*.idl defines NoSuchType"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("no idl/*.idl defines NoSuchType in module helix"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_THROW(idl_schema("px4_msgs::VehicleOdometry"), IdlSchemaError);
+  EXPECT_THROW(idl_schema("foxglove::VehicleState"), IdlSchemaError);  // helix's, not Foxglove's
+  const std::string poses = idl_schema("foxglove::PosesInFrame");      // idl/foxglove
+  EXPECT_NE(poses.find("struct PosesInFrame {"), std::string::npos);
+  EXPECT_EQ(poses.find("module helix"), std::string::npos);
 }
 
 }  // namespace
