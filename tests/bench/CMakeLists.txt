@@ -64,3 +64,7 @@ target_compile_definitions(helix_bench_controller_service PRIVATE
   HELIX_VEHICLE_DATA_DIR="${HELIX_VEHICLE_DATA}"
   HELIX_CONTROLLER_PATH="$<TARGET_FILE:helix-controller>")
 add_dependencies(helix_bench_controller_service helix-controller)
+
+add_executable(helix_bench_recording recording_bench.cpp)
+target_link_libraries(helix_bench_recording PRIVATE helix_recording benchmark::benchmark_main
+  helix_warnings)

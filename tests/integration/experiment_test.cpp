@@ -6,8 +6,8 @@
 // bounds of the compatibilized plan — measured against the plan's own samples, not against the
 // controller's closest point — and the non-compatibilized plan (instant switches) is flown with
 // clearly larger errors. A service killed mid-flight ends the launch naming it, with nothing left.
-// The compatibilized run's recording is read by the reference MCAP readers: its plan decodes to
-// the samples `helix plan --json` printed, and Foxglove's planned path is those samples.
+// Every flight's recording passes the reference MCAP readers' checks; the compatibilized one's plan
+// decodes to the samples `helix plan --json` printed, and Foxglove's planned path is those samples.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -159,6 +159,10 @@ Flown fly(const std::string& name, int domain, const std::string& mode, bool all
   EXPECT_EQ(exported.wait(60s), 0) << exported.output();
   const auto plan = nlohmann::json::parse(read(run / "plan.json"));
   EXPECT_TRUE(plan.at("ok").get<bool>());
+  if (!kNode.empty()) {  // every flight's recording passes the reference readers' checks
+    Process check({kNode, kCheckMcap, (run / "run.mcap").string()}, {});
+    EXPECT_EQ(check.wait(120s), 0) << check.output().substr(0, 2000);
+  }
   if (name == "compatibilized") expect_recording_holds_the_plan(run, plan);
   std::vector<Eigen::Vector3d> path;
   for (const auto& s : plan.at("samples")) {
