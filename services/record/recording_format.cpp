@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <limits>
 #include <type_traits>
@@ -134,12 +135,12 @@ std::string value_of(const std::vector<std::pair<std::string, std::string>>& map
   return {};
 }
 
+// A decimal u64 (metadata values); `ok` cleared for anything else, an overflow included.
 std::uint64_t number(const std::string& s, bool& ok) {
-  if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos) {
-    ok = false;
-    return 0;
-  }
-  return std::stoull(s);
+  std::uint64_t v = 0;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || error != std::errc() || end != s.data() + s.size()) ok = false;
+  return v;
 }
 
 }  // namespace
@@ -537,8 +538,9 @@ bool RecordingReader::take(std::uint8_t op, const std::vector<std::uint8_t>& con
       }
       bool ok = true;
       const std::string version = value_of(metadata, "schema_version");
-      t.schema_version = version.empty() ? 0 : static_cast<std::uint32_t>(number(version, ok));
-      if (!ok) return corrupt("channel");
+      const std::uint64_t v = version.empty() ? 0 : number(version, ok);
+      if (!ok || v > std::numeric_limits<std::uint32_t>::max()) return corrupt("channel");
+      t.schema_version = static_cast<std::uint32_t>(v);
       channels_.emplace_back(id, static_cast<std::uint32_t>(header_.topics.size()));
       header_.topics.push_back(std::move(t));
       return true;
@@ -549,9 +551,14 @@ bool RecordingReader::take(std::uint8_t op, const std::vector<std::uint8_t>& con
       if (!c.ok) return corrupt("metadata");
       if (name == kMetadataName) {
         bool ok = true;
-        header_.start_ns = static_cast<std::int64_t>(number(value_of(map, "start_ns"), ok));
-        header_.domain_id = static_cast<std::uint32_t>(number(value_of(map, "domain_id"), ok));
-        if (!ok) return corrupt("helix.recording metadata");
+        const std::uint64_t start = number(value_of(map, "start_ns"), ok);
+        const std::uint64_t domain = number(value_of(map, "domain_id"), ok);
+        if (!ok || start > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) ||
+            domain > std::numeric_limits<std::uint32_t>::max()) {
+          return corrupt("helix.recording metadata");
+        }
+        header_.start_ns = static_cast<std::int64_t>(start);
+        header_.domain_id = static_cast<std::uint32_t>(domain);
       }
       return true;
     }

@@ -12,7 +12,7 @@ target_link_libraries(helix_fuzz_input PRIVATE helix_warnings)
 
 add_executable(helix_fuzz_seeds make_seeds.cpp)
 target_link_libraries(helix_fuzz_seeds PRIVATE helix_fuzz_input helix_plan_convert helix_convert
-  helix_idl helix_dds helix_warnings)
+  helix_idl helix_dds helix_recording helix_warnings)
 set(HELIX_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_test(NAME fuzz.seeds COMMAND helix_fuzz_seeds ${HELIX_FUZZ_SEEDS})
 set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
@@ -63,3 +63,4 @@ helix_fuzzer(primitive_request MADE MAX_LEN 1024
   LIBS helix_request_check helix_smoother helix_dds)
 helix_fuzzer(motion_library MADE MAX_LEN 65536 LIBS helix_convert helix_smoother helix_dds)
 helix_fuzzer(sensor_samples MADE MAX_LEN 32768 LIBS helix_estimate_convert helix_dds)
+helix_fuzzer(recording_file MADE MAX_LEN 65536 LIBS helix_recording)

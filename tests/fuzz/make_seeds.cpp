@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "library_convert.hpp"
 #include "mission_convert.hpp"
 #include "planningPubSubTypes.h"
+#include "recording_format.hpp"
 #include "smoother/kinematic_library.hpp"
 #include "smoother/mission_file.hpp"
 #include "vehiclePubSubTypes.h"
@@ -146,6 +148,32 @@ void sensor_samples(const fs::path& out) {
   write_file(out / "at_rest", stream);
 }
 
+// A recording of two chunks (three topics, one of them with a schema text) and one cut in its
+// second chunk, as a kill leaves it.
+void recording_file(const fs::path& out) {
+  helix::record::RecordingHeader header;
+  header.start_ns = 1'800'000'000'000'000'000;
+  header.domain_id = 3;
+  header.topics = {{"helix/vehicle_state", "helix::VehicleState", helix::SCHEMA_VERSION,
+                    "module helix { struct VehicleState { unsigned long schema_version; }; };"},
+                   {"helix/imu", "helix::ImuSample", helix::SCHEMA_VERSION, ""},
+                   {"foxglove/tf", "foxglove::FrameTransforms", 0, ""}};
+  const fs::path full = out / "two_chunks.mcap";
+  fs::remove(full);
+  {
+    helix::record::RecordingWriter writer(full.string(), header);
+    for (std::uint32_t i = 0; i < 6; ++i) {
+      const Bytes payload(8 + 5 * i, static_cast<std::uint8_t>(i));
+      writer.append(i % 3, header.start_ns + i, header.start_ns + i, payload);
+      if (i == 2) writer.flush();
+    }
+  }
+  std::ifstream in(full, std::ios::binary);
+  const Bytes bytes{std::istreambuf_iterator<char>(in), {}};
+  write_file(out / "cut", Bytes(bytes.begin(),
+                                bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() * 3 / 4)));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,11 +184,9 @@ int main(int argc, char** argv) {
   try {
     const fs::path out = argv[1];
     const std::vector<std::pair<std::string, void (*)(const fs::path&)>> corpora{
-        {"path_request", path_requests},
-        {"primitive_request", primitive_requests},
-        {"motion_library", motion_library},
-        {"library_file", library_file},
-        {"sensor_samples", sensor_samples}};
+        {"path_request", path_requests},    {"primitive_request", primitive_requests},
+        {"motion_library", motion_library}, {"library_file", library_file},
+        {"sensor_samples", sensor_samples}, {"recording_file", recording_file}};
     for (const auto& [name, make] : corpora) {
       fs::create_directories(out / name);
       make(out / name);

@@ -317,6 +317,42 @@ TEST_F(RecordingFormat, FilesThatAreNotMcapAreRefusedNamingTheFile) {
   EXPECT_NE(missing.reason.find("missing.mcap: cannot open"), std::string::npos) << missing.reason;
 }
 
+// Metadata a corrupt file carries: a number too large for its field is named, not wrapped
+// (and not an exception out of the reader).
+TEST_F(RecordingFormat, AnOverflowingMetadataNumberIsNamed) {
+  std::vector<std::uint8_t> b(kMagic, kMagic + 8);
+  auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  auto u64 = [&](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  auto str = [&](const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+  };
+  b.push_back(0x01);  // Header: two empty strings
+  u64(8);
+  u32(0);
+  u32(0);
+  const std::size_t metadata = b.size();
+  const std::string key = "start_ns", value = "99999999999999999999";  // > 2^64
+  b.push_back(0x0C);
+  u64(4 + 15 + 4 + 4 + key.size() + 4 + value.size());
+  str("helix.recording");
+  u32(static_cast<std::uint32_t>(4 + key.size() + 4 + value.size()));
+  str(key);
+  str(value);
+  put_bytes(path("overflow.mcap"), b);
+  RecordingReader reader(path("overflow.mcap"));
+  ASSERT_TRUE(reader.ok()) << reader.reason;
+  EXPECT_TRUE(read_all(reader).empty());
+  EXPECT_NE(reader.warning.find("corrupt helix.recording metadata record at byte " +
+                                std::to_string(metadata)),
+            std::string::npos)
+      << reader.warning;
+}
+
 TEST_F(RecordingFormat, WriterRefusesAnUnknownTopicAndAnUnwritablePath) {
   RecordingWriter w(path("w.mcap"), header_);
   EXPECT_FALSE(w.append(3, 0, 0, {}));
