@@ -30,10 +30,14 @@ processes:
   - name: recorder           # every topic of the run, for the report (docs/recording.md)
     executable: helix
     args: [record, --out, "${run_dir}/run.mcap"]
-    ready: started
+    # OK once its readers exist: the services start after, so no first sample is missed and no
+    # participant's creation overlaps the recorder's (a recorder died of SIGSEGV once while
+    # creating its 17 secure readers as the library server's participant came up).
+    ready: {health: "helix-record/all", timeout: 30}
   - name: library-server
     executable: helix-library-server
     args: [--library, "${library}", --vehicle, "${vehicle}"]
+    depends_on: [recorder]
     ready: {health: "helix-library-server/*", timeout: 30}
   - name: smoother
     executable: helix-smoother
@@ -41,6 +45,7 @@ processes:
     ready: {health: helix-smoother, timeout: 30}   # OK once it holds the library
   - name: sim
     executable: helix-sim
+    depends_on: [recorder]
     args: [--mode, lockstep, --vehicle-id, "${vehicle_id}", --vehicle, "${vehicle}",
            --config, "${sim_config}", --speed, "${initial_speed}", --climb-rate,
            "${initial_climb_rate}", --lockstep-timeout, "60",

@@ -202,17 +202,14 @@ TEST(SystemFile, HealthServicePatterns) {
 TEST(SystemFile, TheExperimentsSystemFileIsValid) {
   const auto r = hl::load_system_file(HELIX_EXPERIMENT_SYSTEM);
   ASSERT_TRUE(r.ok()) << r.reason;
-  // The recorder (helix record, ready once started), then the five services, ready by health.
+  // The recorder (helix record), then the five services, every one ready by health.
   const std::vector<std::string> expected = {"helix",           "helix-library-server",
                                              "helix-smoother",  "helix-sim",
                                              "helix-estimator", "helix-controller"};
   ASSERT_EQ(r.system.processes.size(), expected.size());
-  EXPECT_EQ(r.system.processes[0].ready, hl::Readiness::kStarted);
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(r.system.processes[i].executable, expected[i]);
-    if (i > 0) {
-      EXPECT_EQ(r.system.processes[i].ready, hl::Readiness::kHealthy) << expected[i];
-    }
+    EXPECT_EQ(r.system.processes[i].ready, hl::Readiness::kHealthy) << expected[i];
   }
   // The library and the gains must be given; the rest has defaults.
   EXPECT_EQ(r.system.required_vars, (std::vector<std::string>{"library", "gains"}));
