@@ -13,8 +13,9 @@ PACKAGES=(
   libeigen3-dev libceres-dev libsundials-dev coinor-libipopt-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libssl-dev openssl
+  libssl-dev openssl libcpp-httplib-dev
   gnuplot-nox python3
+  chromium fonts-dejavu-core
 )
 
 SUDO=""
@@ -22,12 +23,15 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >/dev/null
-# Node.js for the test tools only (tests/node: the reference MCAP readers that check every
-# recording); Debian's nodejs and npm when the machine has no node of its own.
+# Node.js for the test tools (tests/node: the reference MCAP readers that check every recording,
+# playwright-core driving Debian's chromium for helix-view's browser test) and to install
+# helix-view's browser-side three.js (served by helix-view itself: the page needs no internet);
+# Debian's nodejs and npm when the machine has no node of its own.
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   $SUDO apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
 (cd "$ROOT/tests/node" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+(cd "$ROOT/services/view/web" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
 cmake --build "$BUILD" -j"$(nproc)"

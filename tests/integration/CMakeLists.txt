@@ -46,6 +46,7 @@ set_tests_properties(integration.ReferenceMissionOnACeresLibrary PROPERTIES
 
 # Every executable a test starts, by path, in one header (executables.hpp.in).
 set(HELIX_TEST_EXECUTABLES helix helix-library-server helix-smoother helix-sim helix-replay helix-px4-bridge
+  helix-view
   helix-estimator helix-controller helix_dds_probe helix_path_client helix_sim_driver
   helix_estimator_probe helix_controller_probe helix_loop_latency_probe)
 if(NETFILTER_QUEUE_FOUND)
@@ -105,7 +106,8 @@ helix_integration_test(helix_test_library_server library_server_test.cpp TIMEOUT
 helix_integration_test(helix_test_smoother_service smoother_service_test.cpp TIMEOUT 300)
 # helix-sim and helix-replay on the vehicle topics.
 helix_integration_test(helix_test_sim_service sim_service_test.cpp TIMEOUT 120)
-# The experiment's system file flown by helix launch on a short mission, plain and secure (domains 190-192).
+# The experiment's system file flown by helix launch on a short mission, plain and secure (domains
+# 190-192); the compatibilized flight's recording replayed into helix-view in chromium (193).
 helix_integration_test(helix_test_experiment experiment_test.cpp TIMEOUT 600 SLOW
   LIBRARIES helix_flight nlohmann_json::nlohmann_json)
 # helix-estimator in the lock-step loop with helix-sim (domain 160).

@@ -132,6 +132,21 @@ void expect_recording_holds_the_plan(const fs::path& run, const nlohmann::json& 
   }
 }
 
+// The live view, in a real browser (tests/node/check_view.mjs): the recording replayed into
+// helix-view as it was recorded, the page in headless chromium draws the plan (a vertex per goal
+// sample), the flown path and the plots (a point per 0.1 s of the recorded stamps) and every
+// service's health; the screenshot is kViewScreenshot.
+void expect_the_view_draws_it(const fs::path& run) {
+  constexpr int kViewDomain = 193;
+  ASSERT_FALSE(kNode.empty()) << "node not found: deploy/setup.sh installs Node.js";
+  fs::create_directories(fs::path(kViewScreenshot).parent_path());
+  Process check({kNode, kCheckView, "--view", kView, "--replay", kReplay, "--recording",
+                 (run / "run.mcap").string(), "--domain", std::to_string(kViewDomain),
+                 "--screenshot", kViewScreenshot},
+                helix::test::isolated_dds_env(kViewDomain));
+  EXPECT_EQ(check.wait(180s), 0) << check.output().substr(0, 4000);
+}
+
 // One launch of the system file, to its end; the figures from its recording and its plan.
 Flown fly(const std::string& name, int domain, const std::string& mode, bool allow_failsafe,
           const std::string& security_dir = "") {
@@ -163,7 +178,10 @@ Flown fly(const std::string& name, int domain, const std::string& mode, bool all
     Process check({kNode, kCheckMcap, (run / "run.mcap").string()}, {});
     EXPECT_EQ(check.wait(120s), 0) << check.output().substr(0, 2000);
   }
-  if (name == "compatibilized") expect_recording_holds_the_plan(run, plan);
+  if (name == "compatibilized") {
+    expect_recording_holds_the_plan(run, plan);
+    expect_the_view_draws_it(run);
+  }
   std::vector<Eigen::Vector3d> path;
   for (const auto& s : plan.at("samples")) {
     const auto& r = s.at("r_ned");

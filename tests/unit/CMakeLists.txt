@@ -1,8 +1,8 @@
 # GoogleTest unit tests (ctest label: unit).
 set_property(DIRECTORY PROPERTY LABELS unit)
 # A folder per libcore module (evaluation is tested through the estimator and flight tests) and
-# the service-side code that has unit tests: the IDL conversions and the recorder.
-set(helix_unit_folders ${HELIX_LIBCORE_MODULES} convert estimate_convert record)
+# the service-side code that has unit tests: the IDL conversions, the recorder and the view.
+set(helix_unit_folders ${HELIX_LIBCORE_MODULES} convert estimate_convert record view)
 list(REMOVE_ITEM helix_unit_folders evaluation)
 foreach(folder IN LISTS helix_unit_folders)
   add_subdirectory(${folder})

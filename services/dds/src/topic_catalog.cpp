@@ -24,7 +24,8 @@ constexpr auto kHealth = TopicClass::kHealth;
 // Writers and readers are DDS-Security identities (deploy/security/make-security.sh makes one
 // certificate each and its permissions from this table): helix-cli is the operator's tools (CLI,
 // recorder, monitor, launch: it reads every topic and sends the requests, never a command to the
-// vehicle), helix-observer a third party that may only watch the plan, the flight and health.
+// vehicle), helix-observer a third party that may only watch the plan, the flight and health (and say
+// it is alive: helix-view runs as it).
 constexpr std::string_view kLibrary = "helix-library-server";
 const std::array<TopicInfo, 18> kCatalog{{
     {helix::TOPIC_MOTION_LIBRARY, "helix::MotionLibrary", kDurable, "library_id", kLibrary,
@@ -60,7 +61,7 @@ const std::array<TopicInfo, 18> kCatalog{{
      "helix-estimator helix-controller helix-cli"},
     {helix::TOPIC_HEALTH, "helix::Health", kHealth, "service",
      "helix-library-server helix-smoother helix-sim helix-replay helix-estimator helix-controller "
-     "helix-cli",
+     "helix-cli helix-observer",
      "helix-cli helix-observer"},
     {kPingTopic, "helix::Health", kHealth, "service", "helix-cli", "helix-cli"},
 }};
