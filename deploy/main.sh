@@ -140,7 +140,10 @@ print(repr(math.hypot(*v)), repr(-v[2]))")
     FLIGHT="$DIST/report/$mode-$noise"
     "$HELIX" record export "$LAUNCH/run.mcap" --out "$FLIGHT" >/dev/null
     echo "recorded the $mode flight ($noise): $LAUNCH/run.mcap (MCAP: open it in Foxglove or any" \
-      "MCAP reader; helix record info | export read it, docs/recording.md)"
+      "MCAP reader; helix record info | export read it, docs/recording.md; watch it in the" \
+      "browser: $BUILD/services/view/helix-view --domain 42 & $BUILD/services/sim/helix-replay" \
+      "--recording $LAUNCH/run.mcap --domain 42," \
+      "then http://127.0.0.1:8088/, docs/view.md)"
     SIM_TIME=$(tail -n 1 "$FLIGHT/flight.csv" | cut -d, -f1)
     # run.json for helix report; the speed of the flight itself (the track job's span in the
     # launcher's log: the five processes and the recorder in lock-step) and with the launch.

@@ -24,8 +24,8 @@ constexpr auto kHealth = TopicClass::kHealth;
 // Writers and readers are DDS-Security identities (deploy/security/make-security.sh makes one
 // certificate each and its permissions from this table): helix-cli is the operator's tools (CLI,
 // recorder, monitor, launch: it reads every topic and sends the requests, never a command to the
-// vehicle), helix-observer a third party that may only watch the plan, the flight and health (and say
-// it is alive: helix-view runs as it).
+// vehicle), helix-observer a third party that may only watch the plan, the flight and health (and
+// say it is alive: helix-view runs as it).
 constexpr std::string_view kLibrary = "helix-library-server";
 const std::array<TopicInfo, 18> kCatalog{{
     {helix::TOPIC_MOTION_LIBRARY, "helix::MotionLibrary", kDurable, "library_id", kLibrary,

@@ -96,7 +96,7 @@ function showPlan(p) {
   const box = new THREE.Box3().setFromPoints(pts.concat(wps));
   const size = box.getSize(new THREE.Vector3());
   const extent = Math.max(size.x, size.y, size.z, 50);
-  vehicleScale = extent / 40;
+  vehicleScale = extent / 25;
   for (const w of wps) {
     const s = new THREE.Mesh(new THREE.SphereGeometry(extent / 150, 16, 12),
       new THREE.MeshLambertMaterial({ color: 0xebcb8b }));
