@@ -1,6 +1,6 @@
 # helix-view: the live page (docs/view.md). The model and the event stream are unit-tested in
 # tests/unit/view; the page is served by cpp-httplib (Debian's libcpp-httplib-dev).
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 add_library(helix_view_model STATIC view_model.cpp event_stream.cpp)
 target_include_directories(helix_view_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -71,7 +71,9 @@ json column(const std::vector<Point>& points, std::size_t from, const Field& fie
 
 template <class Point>
 bool ThinnedSeries<Point>::add(double t, const Point& p) {
-  if (!points.empty() && t < last_t + spacing) return false;
+  // 1 us short of the spacing still counts: stamps k * 0.02 s made of whole nanoseconds sum to
+  // a hair under the next tenth as often as over it.
+  if (!points.empty() && t < last_t + spacing - 1e-6) return false;
   if (points.size() == kMaxPoints) {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < points.size(); i += 2) points[kept++] = points[i];

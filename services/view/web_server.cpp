@@ -42,6 +42,12 @@ WebServer::WebServer(EventStream& stream, const std::string& web_dir)
                            : std::string()));
     }
   }
+  // SO_REUSEADDR only: cpp-httplib's default adds SO_REUSEPORT, with which a second helix-view
+  // on a port in use would share it (each page served by either) instead of being refused.
+  server_->set_socket_options([](int sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   server_->set_file_extension_and_mimetype_mapping("js", "text/javascript");
   server_->set_mount_point("/vendor/three", three.string());
   server_->set_mount_point("/", web.string());

@@ -122,6 +122,10 @@ helix_integration_test(helix_test_launch_integration launch_test.cpp TIMEOUT 120
 # reference MCAP readers; helix-replay of a recording (domains 231-232).
 helix_integration_test(helix_test_record_service record_test.cpp TIMEOUT 120
   LIBRARIES helix_recording)
+# helix-view read as a page reads it: a lock-step run reaches every page, SIGTERM ends it, bad
+# options refused (domains 225-226).
+helix_integration_test(helix_test_view_service view_test.cpp TIMEOUT 120
+  LIBRARIES PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
 # DDS-Security: the files of deploy/security, a stranger and a forger refused by helix-sim, the
 # wire captured on the loopback (domains 200-206).
 helix_integration_test(helix_test_security security_test.cpp TIMEOUT 180 LIBRARIES helix_dds)

@@ -53,10 +53,10 @@ for await (const m of indexed.readMessages({ topics: wanted })) {
   else if (r.topic === "helix/tracking_status") recorded.statuses.push(seconds(msg.stamp));
   else recorded.services.add(msg.service);
 }
-// The view's rule: a point when the stamp is 0.1 s past the last point's.
+// The view's rule: a point when the stamp is 0.1 s (less 1 us) past the last point's.
 const thinned = (stamps) => {
   let n = 0, last = -Infinity;
-  for (const t of stamps) if (t >= last + 0.1) { ++n; last = t; }
+  for (const t of stamps) if (t >= last + 0.1 - 1e-6) { ++n; last = t; }
   return n;
 };
 const expected = {
