@@ -116,7 +116,7 @@ for mode in compatibilized instant cosine; do
     FEEDBACK=estimate
     if [ "$noise" = quiet ]; then SIM_CONFIG="$ROOT/deploy/sim/quiet.yaml"; FEEDBACK=truth; fi
     LAUNCH="$DIST/launch/$mode-$noise"
-    rm -rf "$LAUNCH" && mkdir -p "$LAUNCH"   # a fresh run folder: helix-sim --record never overwrites
+    rm -rf "$LAUNCH" && mkdir -p "$LAUNCH"   # a fresh run folder: helix record never overwrites
     # The sim starts in the plan's first trim (as the in-process flights start on its first
     # sample): the instant and cosine plans start in climb_30, not at the mission's 20 m/s.
     read -r SPEED CLIMB < <(python3 -c "import json, math

@@ -5,7 +5,6 @@ add_library(helix_sim STATIC
   command_status.cpp
   cvode_integrator.cpp
   dynamics.cpp
-  flight_log.cpp
   integrator.cpp
   rk4_integrator.cpp
   sensors.cpp

@@ -2,6 +2,7 @@
 // little-endian, strings and byte arrays prefixed with their u32 length.
 #include "recording_format.hpp"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -413,6 +414,13 @@ bool RecordingWriter::close() {
 }
 
 RecordingReader::RecordingReader(const std::string& path) : path_(path) {
+  // A FIFO would block the open until a writer came, a device would never end: only a regular
+  // file is a recording.
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+    reason = path + ": not a regular file (a FIFO, device or folder is not read as a recording)";
+    return;
+  }
   file_ = std::fopen(path.c_str(), "rb");
   if (file_ == nullptr) {
     reason = path + ": cannot open: " + std::strerror(errno);

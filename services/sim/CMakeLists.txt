@@ -1,5 +1,5 @@
-# helix-sim (the simulated vehicle on the contract's topics) and helix-replay (a flight log
-# played on the same topics: the stand-in for a real-vehicle bridge).
+# helix-sim (the simulated vehicle on the contract's topics) and helix-replay (a recording played
+# back onto its topics: the replay bridge).
 add_executable(helix-sim main.cpp)
 target_link_libraries(helix-sim PRIVATE helix_vehicle_convert helix_sim helix_primitives helix_dds
   helix_vehicle helix_warnings)
@@ -8,7 +8,6 @@ target_compile_definitions(helix-sim PRIVATE
   HELIX_SIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/sim/default.yaml")
 
 add_executable(helix-replay replay_main.cpp)
-target_link_libraries(helix-replay PRIVATE helix_vehicle_convert helix_sim helix_dds helix_vehicle
-  helix_recorder helix_warnings)
+target_link_libraries(helix-replay PRIVATE helix_dds helix_recorder helix_warnings)
 
 install(TARGETS helix-sim helix-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

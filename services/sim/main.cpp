@@ -19,7 +19,6 @@
 #include "helix_dds/shutdown.hpp"
 #include "helix_dds/wall_clock.hpp"
 #include "primitives/trim_solver.hpp"
-#include "sim/flight_log.hpp"
 #include "sim/simulator.hpp"
 #include "simPubSubTypes.h"
 #include "sim_convert.hpp"
@@ -42,8 +41,6 @@ struct Options : hd::VehicleServiceOptions {
   double duration = 0.0;
   double lockstep_timeout = 10.0;
   std::string run_id;
-  std::string record;
-  bool force = false;  // --record may replace an existing file
 };
 
 std::string default_run_id(const std::string& vehicle_id) {
@@ -75,11 +72,7 @@ class SimService {
         health_(participant_, "helix-sim/" + options.vehicle_id, options.vehicle_id),
         vehicle_(participant_),
         clock_writer_(participant_, helix::TOPIC_SIM_CLOCK),
-        command_reader_(participant_, helix::TOPIC_ACTUATOR_COMMAND) {
-    if (!options.record.empty()) {
-      recorder_.emplace(options.record, options.force);
-    }
-  }
+        command_reader_(participant_, helix::TOPIC_ACTUATOR_COMMAND) {}
 
   int run() {
     const double dt = sim_->step_period();
@@ -210,9 +203,6 @@ class SimService {
     last_clock_ = hc::to_idl_clock(out, run_id(), sim_->step_period(), lock_step_,
                                    helix::SIM_RUN_STATE_RUNNING, hd::wall_clock_now());
     clock_writer_.write(last_clock_);
-    if (recorder_) {
-      recorder_->write(helix::sim::to_log_row(out.truth));
-    }
     report(out);
   }
 
@@ -265,7 +255,6 @@ class SimService {
   hd::Writer<helix::SimClockPubSubType> clock_writer_;
   helix::SimClock last_clock_;  // the last step published
   hd::Reader<helix::ActuatorCommandPubSubType> command_reader_;
-  std::optional<helix::sim::FlightLogWriter> recorder_;
   helix::GeodeticPoint origin_;
   std::uint64_t imu_seq_ = 0, gnss_seq_ = 0, heading_seq_ = 0, air_data_seq_ = 0;
   bool stopping_ = false;
@@ -298,9 +287,6 @@ void declare_options(CLI::App& app, Options& options) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--run-id", options.run_id, "SimClock run id (default: <vehicle-id>-<UTC time>)");
-  app.add_option("--record", options.record,
-                 "Write the truth of every step to this flight log (a new file)");
-  app.add_flag("--force", options.force, "--record: replace the file if it exists");
 }
 
 int run(Options& options) {

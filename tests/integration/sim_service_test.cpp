@@ -1,6 +1,6 @@
-// helix-sim and helix-replay over real DDS: lock-step driven by a separate process holds the
-// trim; two lock-step runs give identical truth; a recorded log replays as equal VehicleState
-// samples; bad configuration is refused with its reason; a NaN command is reported on Health.
+// helix-sim over real DDS: lock-step driven by a separate process holds the trim; two lock-step
+// runs give identical truth; bad configuration is refused with its reason; a NaN command is
+// reported on Health. (helix-replay of a recording: record_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -28,23 +28,6 @@ namespace {
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    std::string f;
-    while (std::getline(fields, f, ',')) {
-      row.push_back(std::stod(f));
-    }
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 class SimService : public ::testing::Test {
@@ -98,12 +81,11 @@ TEST_F(SimService, LockStepDrivenByAnotherProcessHoldsTheTrim) {
 }
 
 // Default configuration (turbulence, actuator lag and delay): the run depends on the seed and the
-// commands only, not on timing. The first run's log then replays as equal VehicleState samples.
-TEST_F(SimService, LockStepIsDeterministicAndItsLogReplays) {
+// commands only, not on timing.
+TEST_F(SimService, LockStepIsDeterministic) {
   std::string out;
   int status = -1;
-  const std::string log = path("run1.csv");
-  lockstep_run(131, 100, {"--record", log}, {"--out", path("truth1.csv")}, &out, &status);
+  lockstep_run(131, 100, {}, {"--out", path("truth1.csv")}, &out, &status);
   ASSERT_EQ(status, 0) << out;
   lockstep_run(131, 100, {}, {"--out", path("truth2.csv")}, &out, &status);
   ASSERT_EQ(status, 0) << out;
@@ -122,29 +104,6 @@ TEST_F(SimService, LockStepIsDeterministicAndItsLogReplays) {
   const std::string truth1 = read_text(path("truth1.csv"));
   EXPECT_GT(truth1.size(), 1000u);
   EXPECT_EQ(truth1, read_text(path("truth2.csv"))) << "two lock-step runs differ";
-
-  // Received truth = recorded log (the recorder sees what is published).
-  const auto logged = read_csv(log);
-  ASSERT_EQ(logged.size(), 101u);
-  EXPECT_EQ(read_csv(path("truth1.csv")).size(), 101u);
-
-  Process listener(
-      {kSimDriver, "listen", "--steps", "101", "--timeout", "30", "--out", path("replayed.csv")},
-      isolated_dds_env(132));
-  ASSERT_TRUE(listener.wait_for_output("listening", 20s)) << listener.output();
-  Process replay({kReplay, "--log", log, "--rate-factor", "5", "--wait-for-reader", "20"},
-                 isolated_dds_env(132));
-  EXPECT_EQ(replay.wait(30s), 0) << replay.output();
-  EXPECT_EQ(listener.wait(40s), 0) << listener.output();
-  const auto replayed = read_csv(path("replayed.csv"));
-  ASSERT_EQ(replayed.size(), logged.size());
-  for (std::size_t i = 0; i < logged.size(); ++i) {
-    ASSERT_EQ(replayed[i].size(), 17u);
-    EXPECT_NEAR(replayed[i][0], logged[i][0], 1e-9) << "row " << i << ": t (ns stamp)";
-    for (std::size_t j = 1; j < 17; ++j) {
-      EXPECT_EQ(replayed[i][j], logged[i][j]) << "row " << i << " column " << j;
-    }
-  }
 }
 
 TEST_F(SimService, BadConfigurationIsRefusedWithItsReason) {
@@ -176,20 +135,6 @@ TEST_F(SimService, BadConfigurationIsRefusedWithItsReason) {
   }
 }
 
-TEST_F(SimService, ReplayRefusesABadLogNamingTheLine) {
-  const std::string log = path("bad-log.csv");
-  std::ofstream(log) << "t,r_n,r_e,r_d,v_n,v_e,v_d,phi,theta,psi,p,q,r,a1,b1,theta0_mr,theta0_tr\n"
-                     << "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
-                     << "0.02,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,nan\n";
-  Process replay({kReplay, "--log", log}, isolated_dds_env(138));
-  EXPECT_EQ(replay.wait(30s), 1) << replay.output();
-  EXPECT_NE(replay.output().find("line 3: field 17 'nan' is not a finite number"),
-            std::string::npos)
-      << replay.output();
-}
-
-// A NaN in a lock-step command: the sim holds the last valid value, keeps stepping, and says so
-// on Health (DEGRADED, last_error naming the channel).
 TEST_F(SimService, NanCommandIsHeldAndReportedOnHealth) {
   std::string out;
   int status = -1;

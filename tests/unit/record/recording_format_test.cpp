@@ -4,6 +4,7 @@
 // file system never wrote loses that chunk only, with a warning naming the byte; a file that is
 // not MCAP is refused naming the file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -315,6 +316,14 @@ TEST_F(RecordingFormat, FilesThatAreNotMcapAreRefusedNamingTheFile) {
   RecordingReader missing(path("missing.mcap"));
   EXPECT_FALSE(missing.ok());
   EXPECT_NE(missing.reason.find("missing.mcap: cannot open"), std::string::npos) << missing.reason;
+  // Inputs that never end, or would block the open: refused before a byte is read.
+  ASSERT_EQ(::mkfifo(path("fifo.mcap").c_str(), 0600), 0);
+  for (const std::string& endless : {path("fifo.mcap"), std::string("/dev/zero"), dir_.string()}) {
+    RecordingReader reader(endless);
+    EXPECT_FALSE(reader.ok()) << endless;
+    EXPECT_NE(reader.reason.find(endless + ": not a regular file"), std::string::npos)
+        << reader.reason;
+  }
 }
 
 // Metadata a corrupt file carries: a number too large for its field is named, not wrapped

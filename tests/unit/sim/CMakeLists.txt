@@ -8,8 +8,7 @@ add_executable(helix_test_sim
   turbulence_test.cpp
   determinism_test.cpp
   sim_config_test.cpp
-  truth_test.cpp
-  flight_log_test.cpp)
+  truth_test.cpp)
 target_link_libraries(helix_test_sim PRIVATE helix_sim helix_test_trim GTest::gtest_main helix_warnings)
 target_compile_definitions(helix_test_sim PRIVATE
   HELIX_VEHICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/libcore/vehicle/data"
