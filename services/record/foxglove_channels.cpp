@@ -102,10 +102,20 @@ void FoxgloveChannels::take(std::string_view topic, std::span<const std::uint8_t
     body.rotation(quaternion(pose.q[0], pose.q[1], pose.q[2], pose.q[3]));
     tf.transforms().push_back(body);
     emit(0, bytes_of<foxglove::FrameTransformsPubSubType>(tf));
-    const std::string id = s.vehicle_id().to_string();
-    const int n = states_[id]++;
-    if (n % kFlownPathStride == 0) flown_[id].push_back(pose);
-    if (n % kFlownPathPeriod == 0) emit(2, poses(flown_[id]));
+    Flown& flown = flown_[s.vehicle_id().to_string()];
+    const long long n = flown.states++;
+    if (n % flown.stride == 0) {
+      if (flown.poses.size() == kFlownPathMaxPoses) {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < flown.poses.size(); i += 2)
+          flown.poses[kept++] = flown.poses[i];
+        flown.poses.resize(kept);
+        flown.stride *= 2;
+        flown.period *= 2;
+      }
+      if (n % flown.stride == 0) flown.poses.push_back(pose);
+    }
+    if (n % flown.period == 0) emit(2, poses(flown.poses));
   } else if (topic == "helix/planned_trajectory") {
     helix::PlannedTrajectory plan;
     if (!dds::decode<helix::PlannedTrajectoryPubSubType>(cdr, plan)) return;

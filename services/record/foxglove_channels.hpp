@@ -6,7 +6,9 @@
 //  - foxglove/planned_path, PosesInFrame in ned: per PlannedTrajectory, every goal sample's r* and
 //    attitude;
 //  - foxglove/flown_path, PosesInFrame in ned: the truth's pose every kFlownPathStride states,
-//    published whole every kFlownPathPeriod of them.
+//    published whole every kFlownPathPeriod of them; at most kFlownPathMaxPoses poses: when full,
+//    every other pose is dropped and the stride and the period double, so a long flight's path
+//    costs O(n log n) bytes in the file, not O(n^2).
 // Timestamps are the receive times, the recording's log time, so Foxglove's playback time finds
 // the transforms. With several vehicles the paths of each are published on the same channels
 // (the panel shows the last one: record one vehicle with --vehicle-id).
@@ -26,6 +28,7 @@ namespace helix::record {
 
 inline constexpr int kFlownPathStride = 10;   // states between poses of the flown path
 inline constexpr int kFlownPathPeriod = 100;  // states between publications of it
+inline constexpr std::size_t kFlownPathMaxPoses = 2000;
 
 class FoxgloveChannels {
  public:
@@ -43,8 +46,12 @@ class FoxgloveChannels {
     double r[3];
     double q[4];  // x, y, z, w
   };
-  std::map<std::string, std::vector<Pose>> flown_;  // per vehicle
-  std::map<std::string, int> states_;               // states seen per vehicle
+  struct Flown {
+    std::vector<Pose> poses;
+    long long states = 0;  // seen
+    long long stride = kFlownPathStride, period = kFlownPathPeriod;
+  };
+  std::map<std::string, Flown> flown_;  // per vehicle
 };
 
 }  // namespace helix::record

@@ -5,6 +5,7 @@
 // is published every 100.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -89,6 +90,37 @@ TEST(FoxgloveChannels, TransformsAreTheVehiclePoseInADisplayWithZUp) {
     }
   }
   EXPECT_EQ(path_sizes, (std::vector<std::size_t>{11, 21}));
+}
+
+// A long flight: the path never holds more than kFlownPathMaxPoses poses; when full, every other
+// pose goes and the stride doubles (the poses are then states 0, 20, 40, ...: r_ned.x = state).
+TEST(FoxgloveChannels, TheFlownPathIsBoundedByHalving) {
+  FoxgloveChannels channels;
+  foxglove::PosesInFrame last;
+  std::size_t publications = 0, largest = 0;
+  const long long states = 10LL * static_cast<long long>(kFlownPathMaxPoses) + 20 + 1;
+  for (long long k = 0; k < states; ++k) {
+    helix::VehicleState s;
+    s.vehicle_id("lynx-1");
+    s.r_ned().x(static_cast<double>(k));
+    s.attitude_quaternion().w(1.0);
+    std::vector<std::uint8_t> cdr;
+    ASSERT_TRUE(dds::encode<helix::VehicleStatePubSubType>(s, cdr));
+    channels.take("helix/vehicle_state", cdr, 1'000'000'000, [&](std::size_t c, const auto& b) {
+      if (c != 2) return;
+      ++publications;
+      ASSERT_TRUE(dds::decode<foxglove::PosesInFramePubSubType>(b, last));
+      largest = std::max(largest, last.poses().size());
+    });
+  }
+  EXPECT_LE(largest, kFlownPathMaxPoses);
+  // States 0..20020: 2000 poses (0..19990) full at state 20000, halved to 0, 20, ..., 19980,
+  // then 20000 (and 20020); published every 100 states, then every 200: the last at 20000.
+  ASSERT_EQ(last.poses().size(), kFlownPathMaxPoses / 2 + 1);
+  for (std::size_t i = 0; i < last.poses().size(); ++i) {
+    EXPECT_EQ(last.poses()[i].position().x(), 20.0 * static_cast<double>(i)) << i;
+  }
+  EXPECT_EQ(publications, 201u);
 }
 
 TEST(FoxgloveChannels, APlanIsOnePosePerGoalSample) {
