@@ -21,7 +21,8 @@ endif()
 # Unity builds (CMake batches of 8 sources per target compiled as one): every batch parses the
 # Eigen, Ceres, Fast DDS and CLI11 headers and instantiates their templates once instead of eight
 # times (the CLI's 14 batched files: 134 s of compiling -> 27 s; the sanitized tree 10.6 -> 6 min).
-# -DCMAKE_UNITY_BUILD=OFF compiles file by file (what clang_tidy's compile database uses).
+# -DCMAKE_UNITY_BUILD=OFF compiles file by file; clang_tidy checks the batches too
+# (deploy/check-tidy.sh).
 if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile the sources of a target in batches (unity build)")
 endif()

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs clang-tidy (.clang-tidy at the root) on every project source file in libcore/ and
-# services/ with the compile commands of the build made by deploy/setup.sh (file by file); fails
-# on any warning. ctest runs it as `clang_tidy` (exit 77, a skip, when clang-tidy is not installed).
+# services/ with the compile commands of the build made by deploy/setup.sh; fails on any warning.
+# ctest runs it as `clang_tidy` (exit 77, a skip, when clang-tidy is not installed).
 # Usage: deploy/check-tidy.sh [--analyzer] [BUILD_DIR] [FILE...]
 #   --analyzer  also the clang static analyser (clang-analyzer-*; slow, not in CI)
+#   FILE...     these files only, each alone
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-EXTRA=()
+export TIDY_ANALYZER=""
 if [ "${1:-}" = "--analyzer" ]; then
-  EXTRA=(--checks='clang-analyzer-*')
+  TIDY_ANALYZER='clang-analyzer-*'
   shift
 fi
 BUILD="${1:-${HELIX_BUILD_DIR:-$ROOT/build}}"
@@ -16,31 +17,76 @@ shift || true
 command -v clang-tidy >/dev/null || { echo "clang-tidy is not installed (deploy/setup.sh installs it)"; exit 77; }
 [ -f "$BUILD/CMakeCache.txt" ] || { echo "$BUILD/CMakeCache.txt: missing (configure first)"; exit 1; }
 cd "$ROOT"
-# A unity build's compile database names its batches, not the files: clang-tidy then reads that
-# of a file-by-file configure of the same sources ($BUILD/tidy-db: configured, its generated IDL
-# headers made, nothing compiled), so each file is checked alone with its own flags and includes.
 cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$BUILD/CMakeCache.txt"; }
-DB="$BUILD"
-if [ "$(cache_value CMAKE_UNITY_BUILD)" = "ON" ]; then
-  DB="$BUILD/tidy-db"
-  cmake -S "$ROOT" -B "$DB" -G Ninja -DCMAKE_UNITY_BUILD=OFF -DHELIX_CLANG_TIDY=OFF \
+# A file-by-file configure of the same sources ($BUILD/tidy-db: configured, its generated IDL
+# headers made, nothing compiled), for the files that must be checked alone.
+file_db() {
+  if [ "$(cache_value CMAKE_UNITY_BUILD)" != "ON" ]; then
+    echo "$BUILD"
+    return
+  fi
+  cmake -S "$ROOT" -B "$BUILD/tidy-db" -G Ninja -DCMAKE_UNITY_BUILD=OFF -DHELIX_CLANG_TIDY=OFF \
     -DCMAKE_CXX_COMPILER="$(cache_value CMAKE_CXX_COMPILER)" \
     -DCMAKE_BUILD_TYPE="$(cache_value CMAKE_BUILD_TYPE)" >/dev/null
-  cmake --build "$DB" --target helix_idl_generated >/dev/null
-fi
+  cmake --build "$BUILD/tidy-db" --target helix_idl_generated >/dev/null
+  echo "$BUILD/tidy-db"
+}
+LOG="$(mktemp)"
+LIST="$(mktemp)"
+trap 'rm -f "$LOG" "$LIST"' EXIT
+# One clang-tidy per line of stdin ("DB FILE [CHECKS]": CHECKS added to .clang-tidy's), as many
+# at a time as there are cores; warnings are errors.
+run_tidy() {
+  xargs -P "$(nproc)" -L 1 bash -c \
+    'checks="${2:-}${2:+${TIDY_ANALYZER:+,}}$TIDY_ANALYZER"
+     clang-tidy -p "$0" --quiet --warnings-as-errors="*" ${checks:+"--checks=$checks"} "$1"' \
+    >"$LOG" 2>&1
+}
 if [ "$#" -gt 0 ]; then
   FILES=("$@")
+  DB="$(file_db)"
+  for f in "${FILES[@]}"; do echo "$DB $f"; done >"$LIST"
+  COUNT="${#FILES[@]} files"
 else
   mapfile -t FILES < <(git ls-files -co --exclude-standard -- 'libcore/*.cpp' 'services/*.cpp' 2>/dev/null || \
     find libcore services -name '*.cpp')
+  if [ "$(cache_value CMAKE_UNITY_BUILD)" = "ON" ]; then
+    # A unity build's batches, each checked whole: the headers (Eigen, Ceres, Fast DDS) are
+    # parsed once per batch instead of once per file, 2.5x less time (the control library: 8
+    # files in 34 s instead of about 90 s); the batch's own #include of a .cpp is the unity
+    # build's, not a finding. Diagnostics in the batch's files are reported as in their headers
+    # (.clang-tidy's HeaderFilterRegex). Files in no batch are checked alone.
+    python3 - "$BUILD" "$ROOT" "$LIST" "${FILES[@]}" <<'PY'
+import json, os, re, sys
+build, root, out, files = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+wanted = {os.path.join(root, f) for f in files}
+covered, lines = set(), []
+for entry in json.load(open(os.path.join(build, "compile_commands.json"))):
+    path = entry["file"]
+    if "/Unity/unity_" not in path or not os.path.exists(path):
+        continue
+    included = set(re.findall(r'#include "([^"]+)"', open(path).read()))
+    if included & wanted:
+        covered |= included
+        lines.append(f"{build} {path} -bugprone-suspicious-include")
+alone = sorted(wanted - covered)
+with open(out, "w") as f:
+    f.write("".join(l + "\n" for l in lines))
+    f.write("".join("ALONE " + p + "\n" for p in alone))
+PY
+    if grep -q '^ALONE ' "$LIST"; then
+      DB="$(file_db)"
+      sed -i "s|^ALONE |$DB |" "$LIST"
+    fi
+    COUNT="${#FILES[@]} files in $(wc -l <"$LIST") translation units"
+  else
+    for f in "${FILES[@]}"; do echo "$BUILD $f"; done >"$LIST"
+    COUNT="${#FILES[@]} files"
+  fi
 fi
-LOG="$(mktemp)"
-trap 'rm -f "$LOG"' EXIT
-# One clang-tidy per file, as many at a time as there are cores; warnings are errors.
-if ! printf '%s\n' "${FILES[@]}" | xargs -P "$(nproc)" -I{} \
-  clang-tidy -p "$DB" --quiet --warnings-as-errors='*' "${EXTRA[@]}" {} >"$LOG" 2>&1; then
+if ! run_tidy <"$LIST"; then
   grep -E "(warning|error):" "$LOG" | sort -u
   echo "clang_tidy: warnings in the files above"
   exit 1
 fi
-echo "clang_tidy: ${#FILES[@]} files clean"
+echo "clang_tidy: $COUNT clean"

@@ -15,7 +15,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libssl-dev openssl libcpp-httplib-dev
   gnuplot-nox python3
-  chromium fonts-dejavu-core
+  chromium-headless-shell fonts-dejavu-core
 )
 
 SUDO=""
@@ -24,7 +24,7 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >/dev/null
 # Node.js for the test tools (tests/node: the reference MCAP readers that check every recording,
-# playwright-core driving Debian's chromium for helix-view's browser test) and to install
+# playwright-core driving Debian's headless chromium for helix-view's browser test) and to install
 # helix-view's browser-side three.js (served by helix-view itself: the page needs no internet);
 # Debian's nodejs and npm when the machine has no node of its own.
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then

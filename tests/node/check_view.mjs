@@ -7,7 +7,8 @@
 // every service of the recording is in the health table; saves a screenshot.
 //
 //   node check_view.mjs --view HELIX_VIEW --replay HELIX_REPLAY --recording RUN.mcap
-//                       --domain D --screenshot OUT.png [--chromium /usr/bin/chromium]
+//                       --domain D --screenshot OUT.png [--chromium PATH] [--rate-factor R]
+// PATH: Debian's chromium-headless-shell by default (the chromium package's own binary works too).
 // Exit 0 when every check holds; the figures on stdout as JSON, the failures on stderr.
 import { spawn } from "node:child_process";
 import { readFileSync } from "node:fs";
@@ -22,7 +23,7 @@ const arg = (name, fallback) => {
 };
 const view = arg("--view"), replay = arg("--replay"), recording = arg("--recording");
 const domain = arg("--domain"), screenshot = arg("--screenshot");
-const browserPath = arg("--chromium", "/usr/bin/chromium");
+const browserPath = arg("--chromium", "/usr/bin/chromium-headless-shell");
 const errors = [];
 const fail = (what) => errors.push(what);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
