@@ -2,8 +2,8 @@
 // path and pose, the controller's tracking status and every service's health, taken from the
 // contract's samples and given to the page as JSON events. A page that connects gets snapshot();
 // then updates() every period. Memory is bounded: the flown path and the plotted series keep at
-// most kMaxPoints points, one per kPointSpacing (less 1 us) of the vehicle's time, thinned to every other
-// point (at twice the spacing) when full, so an hour-long flight costs what a short one does.
+// most kMaxPoints points, one per kPointSpacing (less 1 us) of the vehicle's time, thinned to every
+// other point (at twice the spacing) when full, so an hour-long flight costs what a short one does.
 #pragma once
 
 #include <array>
