@@ -4,7 +4,7 @@
 #   helix launch deploy/experiment/system.yaml --domain 42 \
 #       --var library=build/main/lynx-paper-KEY.helixlib --var gains=build/main/gains.yaml
 # Schema: docs/launch.md. Executables are found on PATH (deploy/main.sh puts the build's there).
-# Every log goes to RUN_DIR/logs/NAME.log; the sim records its truth in RUN_DIR/truth.log.
+# Every log goes to RUN_DIR/logs/NAME.log.
 #
 # Every topic is recorded to RUN_DIR/run.mcap (helix record); `helix record export` gives the
 # flight.csv `helix report` reads. The controller engages tracking by itself once the plan and a
@@ -48,8 +48,7 @@ processes:
     depends_on: [recorder]
     args: [--mode, lockstep, --vehicle-id, "${vehicle_id}", --vehicle, "${vehicle}",
            --config, "${sim_config}", --speed, "${initial_speed}", --climb-rate,
-           "${initial_climb_rate}", --lockstep-timeout, "60",
-           --record, "${run_dir}/truth.log"]
+           "${initial_climb_rate}", --lockstep-timeout, "60"]
     # In lock-step the sim stays STARTING until the controller's commands arrive: its heartbeat
     # from this process is enough.
     ready: {health: "helix-sim/${vehicle_id}", states: [STARTING, OK, DEGRADED], timeout: 30}

@@ -68,3 +68,7 @@ add_dependencies(helix_bench_controller_service helix-controller)
 add_executable(helix_bench_recording recording_bench.cpp)
 target_link_libraries(helix_bench_recording PRIVATE helix_recording benchmark::benchmark_main
   helix_warnings)
+
+add_executable(helix_bench_view view_bench.cpp)
+target_link_libraries(helix_bench_view PRIVATE helix_view_model benchmark::benchmark_main
+  helix_warnings)
