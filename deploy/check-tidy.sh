@@ -68,7 +68,10 @@ for entry in json.load(open(os.path.join(build, "compile_commands.json"))):
     included = set(re.findall(r'#include "([^"]+)"', open(path).read()))
     if included & wanted:
         covered |= included
-        lines.append(f"{build} {path} -bugprone-suspicious-include")
+        size = sum(os.path.getsize(f) for f in included if os.path.exists(f))
+        lines.append((size, f"{build} {path} -bugprone-suspicious-include"))
+# The largest batches first, so that the last ones to finish are small: less idle at the end.
+lines = [l for _, l in sorted(lines, reverse=True)]
 alone = sorted(wanted - covered)
 with open(out, "w") as f:
     f.write("".join(l + "\n" for l in lines))

@@ -30,8 +30,13 @@ $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >/dev/null
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   $SUDO apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
-(cd "$ROOT/tests/node" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
-(cd "$ROOT/services/view/web" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+# The npm installs download while the build compiles (they need the network, not the cores).
+(cd "$ROOT/tests/node" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) &
+NPM_TESTS=$!
+(cd "$ROOT/services/view/web" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) &
+NPM_VIEW=$!
 
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
 cmake --build "$BUILD" -j"$(nproc)"
+wait "$NPM_TESTS" || { echo "setup: npm ci in tests/node failed"; exit 1; }
+wait "$NPM_VIEW" || { echo "setup: npm ci in services/view/web failed"; exit 1; }
