@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "common_convert.hpp"
 #include "controlPubSubTypes.h"
+#include "enum_names.hpp"
 #include "healthPubSubTypes.h"
 #include "helix_dds/cli_options.hpp"
 #include "helix_dds/endpoints.hpp"
@@ -52,22 +53,6 @@ void wait_complete(hd::Reader<helix::TrackingStatusPubSubType>& reader, const st
     }
   }
   throw CliError("the plan was not complete within " + std::to_string(seconds) + " s");
-}
-
-const char* mode_name(helix::ControlMode m) {
-  switch (m) {
-    case helix::CONTROL_MODE_IDLE:
-      return "IDLE";
-    case helix::CONTROL_MODE_MANUAL:
-      return "MANUAL";
-    case helix::CONTROL_MODE_TRIM_HOLD:
-      return "TRIM_HOLD";
-    case helix::CONTROL_MODE_TRACKING:
-      return "TRACKING";
-    case helix::CONTROL_MODE_FAILSAFE:
-      return "FAILSAFE";
-  }
-  return "?";
 }
 
 // A request id no earlier invocation used: the wall clock in ms (never NO_ID).
@@ -128,7 +113,8 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
     if (status.control_mode() == wanted ||
         (wanted == helix::CONTROL_MODE_TRACKING && status.trajectory_complete() &&
          status.control_mode() == helix::CONTROL_MODE_TRIM_HOLD)) {
-      std::cout << "request " << r.request_id() << ": mode " << mode_name(status.control_mode())
+      std::cout << "request " << r.request_id() << ": mode "
+                << helix::convert::control_mode_name(status.control_mode())
                 << (wanted != status.control_mode() ? " (plan complete: the arrival trim held)"
                                                     : "")
                 << '\n';
@@ -146,8 +132,8 @@ void run_request(const ControlOptions& o, helix::ControlMode wanted) {
         health_reason = health.last_error();
       }
     }
-    throw CliError(std::string("mode ") + mode_name(status.control_mode()) + ", not " +
-                   mode_name(wanted) + ": " +
+    throw CliError(std::string("mode ") + helix::convert::control_mode_name(status.control_mode()) +
+                   ", not " + helix::convert::control_mode_name(wanted) + ": " +
                    (health_reason.rfind(tag, 0) == 0 ? health_reason : "no reason given"));
   }
   throw CliError("no tracking status of '" + o.vehicle_id + "' echoed request " +

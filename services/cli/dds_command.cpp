@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "enum_names.hpp"
 #include "health.h"
 #include "healthPubSubTypes.h"
 #include "helix_dds/cli_options.hpp"
@@ -83,22 +84,6 @@ void run_ping(const DdsOptions& o) {
   }
 }
 
-const char* state_name(helix::HealthState s) {
-  switch (s) {
-    case helix::HEALTH_STATE_STARTING:
-      return "STARTING";
-    case helix::HEALTH_STATE_OK:
-      return "OK";
-    case helix::HEALTH_STATE_DEGRADED:
-      return "DEGRADED";
-    case helix::HEALTH_STATE_ERROR:
-      return "ERROR";
-    case helix::HEALTH_STATE_STOPPING:
-      return "STOPPING";
-  }
-  return "?";
-}
-
 // A service whose heartbeat (1 Hz) has not come for this long is reported LOST: detected 1.5 to
 // 2.5 s after it died, whatever its DDS participant lease (5 s) says.
 constexpr std::chrono::milliseconds kLostAfter{2500};
@@ -108,14 +93,15 @@ void print_health(const helix::Health& health, bool json) {
     std::cout << nlohmann::json{{"service", health.service()},
                                 {"host", health.host()},
                                 {"pid", health.pid()},
-                                {"state", state_name(health.state())},
+                                {"state", helix::convert::health_state_name(health.state())},
                                 {"last_error", health.last_error()},
                                 {"sequence_number", health.sequence_number()}}
                      .dump()
               << std::endl;
   } else {
     std::cout << health.service() << " on " << health.host() << " pid " << health.pid() << ": "
-              << state_name(health.state()) << " #" << health.sequence_number()
+              << helix::convert::health_state_name(health.state()) << " #"
+              << health.sequence_number()
               << (health.last_error().empty() ? "" : " (" + health.last_error() + ")") << std::endl;
   }
 }

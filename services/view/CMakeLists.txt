@@ -4,8 +4,8 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 add_library(helix_view_model STATIC view_model.cpp event_stream.cpp)
 target_include_directories(helix_view_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helix_view_model PUBLIC helix_idl PRIVATE nlohmann_json::nlohmann_json
-  helix_warnings)
+target_link_libraries(helix_view_model PUBLIC helix_idl PRIVATE helix_convert
+  nlohmann_json::nlohmann_json helix_warnings)
 
 add_executable(helix-view main.cpp web_server.cpp)
 target_compile_definitions(helix-view PRIVATE

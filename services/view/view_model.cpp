@@ -1,5 +1,7 @@
 #include "view_model.hpp"
 
+#include "enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -15,22 +17,6 @@ double seconds(const helix::Time& t) { return static_cast<double>(t.sec()) + 1e-
 
 json vec(const helix::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-const char* mode_name(helix::ControlMode m) {
-  switch (m) {
-    case helix::CONTROL_MODE_IDLE:
-      return "IDLE";
-    case helix::CONTROL_MODE_MANUAL:
-      return "MANUAL";
-    case helix::CONTROL_MODE_TRIM_HOLD:
-      return "TRIM_HOLD";
-    case helix::CONTROL_MODE_TRACKING:
-      return "TRACKING";
-    case helix::CONTROL_MODE_FAILSAFE:
-      return "FAILSAFE";
-  }
-  return "UNKNOWN";
-}
-
 const char* planning_mode_name(helix::PlanningMode m) {
   switch (m) {
     case helix::PLANNING_MODE_COMPATIBILIZED:
@@ -41,22 +27,6 @@ const char* planning_mode_name(helix::PlanningMode m) {
       return "cosine";
   }
   return "unknown";
-}
-
-const char* health_name(helix::HealthState s) {
-  switch (s) {
-    case helix::HEALTH_STATE_STARTING:
-      return "STARTING";
-    case helix::HEALTH_STATE_OK:
-      return "OK";
-    case helix::HEALTH_STATE_DEGRADED:
-      return "DEGRADED";
-    case helix::HEALTH_STATE_ERROR:
-      return "ERROR";
-    case helix::HEALTH_STATE_STOPPING:
-      return "STOPPING";
-  }
-  return "UNKNOWN";
 }
 
 // The points from `from` on (all when whole), each as given by `field`.
@@ -162,7 +132,7 @@ void ViewModel::take(const helix::Health& h) {
       {"host", h.host().to_string()},
       {"pid", h.pid()},
       {"vehicle_id", h.vehicle_id().to_string()},
-      {"state", health_name(h.state())},
+      {"state", convert::health_state_name(h.state())},
       {"last_error", h.last_error()},
       {"sequence_number", h.sequence_number()},
       {"wall_stamp", seconds(h.wall_stamp())},
@@ -201,7 +171,7 @@ std::string ViewModel::tracking_json(bool whole) const {
   return json{
       {"vehicle_id", s.vehicle_id().to_string()},
       {"t", seconds(s.stamp())},
-      {"mode", mode_name(s.control_mode())},
+      {"mode", convert::control_mode_name(s.control_mode())},
       {"trajectory_request_id", s.trajectory_request_id()},
       {"trajectory_complete", s.trajectory_complete()},
       {"goal_t", s.goal_t()},
